@@ -1,0 +1,157 @@
+//! Mesh kinematics from the planar motion of the two wheel centres and their rotations.
+
+use nalgebra::Vector2;
+
+use crate::error::GearError;
+use crate::pair::{MeshGeometry, PairGeometry};
+
+/// Planar position, angle and velocities of one wheel's centre (world frame, SI units).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct WheelState {
+    /// Centre position, m.
+    pub position: Vector2<f64>,
+    /// Rotation angle φ, rad (counter-clockwise positive).
+    pub angle: f64,
+    /// Centre velocity, m/s.
+    pub velocity: Vector2<f64>,
+    /// Angular velocity ω, rad/s.
+    pub angular_velocity: f64,
+}
+
+/// Kinematic quantities of a mesh at one instant.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MeshKinematics {
+    /// Unit vector e from centre A to centre B.
+    pub centre_line: Vector2<f64>,
+    /// Centre-line angle θ = atan2(e_y, e_x), rad, in (−π, π].
+    pub centre_line_angle: f64,
+    /// dθ/dt, rad/s (the carrier speed for a planet pair).
+    pub centre_line_rate: f64,
+    /// da/dt, m/s.
+    pub centre_distance_rate: f64,
+    /// Transmission coordinate ξ = r_bA(φ_A − θ) ± r_bB(φ_B − θ) − ξ_assembly, reduced to
+    /// (−p_b/2, p_b/2], m. Zero in the assembled configuration; positive when A has turned
+    /// into B (the drive flank is compressed).
+    pub transmission: f64,
+    /// dξ/dt, m/s.
+    pub transmission_rate: f64,
+    /// Wheel A's angle relative to the centre line, φ_A − θ, rad.
+    pub angle_a: f64,
+    /// Wheel B's angle relative to the centre line, φ_B − θ, rad.
+    pub angle_b: f64,
+    /// Wheel A's speed relative to the centre line, ω_A − θ̇, rad/s.
+    pub rate_a: f64,
+    /// Wheel B's speed relative to the centre line, ω_B − θ̇, rad/s.
+    pub rate_b: f64,
+    /// Pitch-line (rolling) speed v_w = r_wA (ω_A − θ̇), m/s.
+    pub pitch_line_speed: f64,
+    /// Mean sliding speed v_g = (ω_A − ω_B) ḡ, m/s.
+    pub sliding_speed: f64,
+    /// Sum velocity at the pitch point v_ΣC = 2 |v_w| sin α_w, m/s.
+    pub sum_velocity: f64,
+    /// Working geometry at the current centre distance.
+    pub geometry: MeshGeometry,
+}
+
+impl MeshKinematics {
+    /// Raw transmission coordinate r_bA(φ_A − θ) ± r_bB(φ_B − θ), m, before the assembly offset
+    /// and the reduction to one base pitch. Used to capture the assembled configuration.
+    pub fn raw_transmission(pair: &PairGeometry, a: &WheelState, b: &WheelState) -> f64 {
+        let d = b.position - a.position;
+        let theta = d.y.atan2(d.x);
+        pair.wheel_a.base_radius * (a.angle - theta)
+            + pair.kind.sign() * pair.wheel_b.base_radius * (b.angle - theta)
+    }
+
+    /// Computes the mesh kinematics; `assembly_offset` is ξ_raw in the assembled configuration.
+    pub fn new(
+        pair: &PairGeometry,
+        a: &WheelState,
+        b: &WheelState,
+        assembly_offset: f64,
+    ) -> Result<Self, GearError> {
+        let d = b.position - a.position;
+        let distance = d.norm();
+        let geometry = pair.at_centre_distance(distance)?;
+        let e = d / distance;
+        let normal = Vector2::new(-e.y, e.x);
+        let dv = b.velocity - a.velocity;
+        let theta = e.y.atan2(e.x);
+        let theta_rate = normal.dot(&dv) / distance;
+        let k = pair.kind.sign();
+        let (r_a, r_b) = (pair.wheel_a.base_radius, pair.wheel_b.base_radius);
+        let (angle_a, angle_b) = (a.angle - theta, b.angle - theta);
+        let (rate_a, rate_b) = (a.angular_velocity - theta_rate, b.angular_velocity - theta_rate);
+        let raw = r_a * angle_a + k * r_b * angle_b - assembly_offset;
+        let p_b = pair.base_pitch;
+        let transmission = raw - p_b * (raw / p_b).round();
+        let pitch_line_speed = geometry.working_radius_a * rate_a;
+        Ok(Self {
+            centre_line: e,
+            centre_line_angle: theta,
+            centre_line_rate: theta_rate,
+            centre_distance_rate: e.dot(&dv),
+            transmission,
+            transmission_rate: r_a * rate_a + k * r_b * rate_b,
+            angle_a,
+            angle_b,
+            rate_a,
+            rate_b,
+            pitch_line_speed,
+            sliding_speed: (a.angular_velocity - b.angular_velocity) * geometry.friction_lever,
+            sum_velocity: 2.0 * pitch_line_speed.abs() * geometry.pressure_angle.sin(),
+            geometry,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::wheel::WheelParameters;
+    use approx::assert_relative_eq;
+
+    fn pair() -> PairGeometry {
+        let a = WheelParameters::external(20, 2e-3, 0.349, 0.02).build("a").unwrap();
+        let b = WheelParameters::external(40, 2e-3, 0.349, 0.02).build("b").unwrap();
+        PairGeometry::new(a, b).unwrap()
+    }
+
+    fn state(x: f64, y: f64, angle: f64) -> WheelState {
+        WheelState { position: Vector2::new(x, y), angle, ..Default::default() }
+    }
+
+    #[test]
+    fn rigid_rotation_of_the_pair_does_not_deform() {
+        let p = pair();
+        let a = p.nominal_centre_distance;
+        let a0 = state(0.0, 0.0, 0.0);
+        let b0 = state(a, 0.0, 0.0);
+        let off = MeshKinematics::raw_transmission(&p, &a0, &b0);
+        // Rotate the whole pair about A's centre by almost π and beyond (wrap of atan2).
+        for rot in [0.5, 3.1, 3.2, -3.2, 10.0] {
+            let b = state(a * f64::cos(rot), a * f64::sin(rot), rot);
+            let k = MeshKinematics::new(&p, &state(0.0, 0.0, rot), &b, off).unwrap();
+            assert!(k.transmission.abs() < 1e-14, "rot {rot}: {}", k.transmission);
+        }
+    }
+
+    #[test]
+    fn rolling_without_deformation_follows_the_ratio() {
+        let p = pair();
+        let a = p.nominal_centre_distance;
+        let off = MeshKinematics::raw_transmission(&p, &state(0.0, 0.0, 0.0), &state(a, 0.0, 0.0));
+        let phi = 0.3;
+        let k = MeshKinematics::new(&p, &state(0.0, 0.0, phi), &state(a, 0.0, -phi / 2.0), off)
+            .unwrap();
+        assert!(k.transmission.abs() < 1e-15);
+        let mut wa = state(0.0, 0.0, 0.0);
+        wa.angular_velocity = 10.0;
+        let mut wb = state(a, 0.0, 0.0);
+        wb.angular_velocity = -5.0;
+        let k = MeshKinematics::new(&p, &wa, &wb, off).unwrap();
+        assert!(k.transmission_rate.abs() < 1e-14);
+        assert_relative_eq!(k.pitch_line_speed, 10.0 * 0.020, epsilon = 1e-14);
+        assert_relative_eq!(k.sliding_speed, 15.0 * k.geometry.friction_lever, epsilon = 1e-14);
+    }
+}

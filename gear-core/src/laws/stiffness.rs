@@ -1,0 +1,48 @@
+//! Elasticity of the tooth contact.
+
+use std::fmt::Debug;
+
+use dyn_clone::DynClone;
+
+use crate::pair::MeshGeometry;
+
+/// The compression of the loaded flank pair and where the wheels are in the mesh cycle.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Compression {
+    /// Compression δ along the line of action, m (positive: flanks pressed together).
+    pub deformation: f64,
+    /// Its rate dδ/dt, m/s.
+    pub rate: f64,
+    /// Face width b, m.
+    pub face_width: f64,
+    /// Angle of wheel A relative to the centre line, φ_A − θ, rad.
+    pub angle_a: f64,
+    /// Angle of wheel B relative to the centre line, φ_B − θ, rad.
+    pub angle_b: f64,
+    /// Transverse base pitch p_b, m.
+    pub base_pitch: f64,
+    /// Working geometry at the current centre distance.
+    pub geometry: MeshGeometry,
+}
+
+/// The two parts of the normal force: elastic (depends on δ) and damping (depends on dδ/dt).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StiffnessParts {
+    /// Elastic part, N (≥ 0 for δ ≥ 0).
+    pub elastic: f64,
+    /// Damping part, N (any sign).
+    pub damping: f64,
+}
+
+/// A mesh stiffness law: the normal force of the loaded flank from its compression.
+///
+/// The gear contact combines the parts: without backlash both flanks are in contact and the
+/// force is `elastic + damping` (a spring-damper through zero); with clearance it is
+/// `max(0, elastic + min(elastic, damping))` so the contact never pulls (MSL ElastoBacklash).
+#[typetag::serde(tag = "law")]
+pub trait StiffnessLaw: DynClone + Debug + Send + Sync {
+    /// Elastic and damping parts of the normal force at compression `c.deformation` ≥ 0.
+    fn force(&self, c: &Compression) -> StiffnessParts;
+}
+
+dyn_clone::clone_trait_object!(StiffnessLaw);
