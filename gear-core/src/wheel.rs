@@ -91,7 +91,7 @@ impl WheelParameters {
                 requirement: "below π/2 rad",
             });
         }
-        let face_width = require_positive(&field("face_width"), self.face_width)?;
+        require_positive(&field("face_width"), self.face_width)?;
         let x = require_finite(&field("profile_shift"), self.profile_shift)?;
         let ha = require_non_negative(&field("addendum"), self.addendum)?;
         let hf = require_non_negative(&field("dedendum"), self.dedendum)?;

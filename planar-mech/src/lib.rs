@@ -1,1 +1,66 @@
+//! # planar-mech
+//!
+//! Planar multibody mechanics in minimal coordinates for gear trains: bodies sit on joints of a
+//! kinematic tree (bearings to the housing or to a carrier), and gear contacts are *force
+//! elements* between wheel bodies — so epicyclic sets are never over-constrained and bearing
+//! forces come out of the contact forces (van der Linden & Tobolář 2015, §2.5).
+//!
+//! The equations M(q) u̇ = Q(q, u, t) are integrated by diffsol's stiff solvers (BDF by
+//! default, ESDIRK34 selectable) under a hybrid layer: element guards are root functions,
+//! located events switch element modes and restart the integrator with a consistent
+//! derivative, signal breakpoints restart it too, and output is interpolated on a grid.
+//!
+//! ## Example: a spur pair on fixed bearings
+//!
+//! ```
+//! use gear_core::{GearContact, PairGeometry, WheelParameters};
+//! use planar_mech::{simulate, AppliedTorque, BodySpec, GearMesh, Joint, ModelBuilder, Signal, SimulationOptions, HOUSING};
+//! # use gear_core::{FrictionLaw, MeshState, StiffnessLaw, Compression, StiffnessParts, ForcingError, ForcingValue};
+//! # #[derive(Debug, Clone, serde::Serialize, serde::Deserialize)] struct Frictionless;
+//! # #[typetag::serde] impl FrictionLaw for Frictionless { fn sliding_force(&self, _: &MeshState) -> f64 { 0.0 } }
+//! # #[derive(Debug, Clone, serde::Serialize, serde::Deserialize)] struct Spring;
+//! # #[typetag::serde] impl StiffnessLaw for Spring { fn force(&self, c: &Compression) -> StiffnessParts { StiffnessParts { elastic: 1e8 * c.deformation, damping: 1e4 * c.rate } } }
+//! # #[derive(Debug, Clone, serde::Serialize, serde::Deserialize)] struct Perfect;
+//! # #[typetag::serde] impl ForcingError for Perfect { fn evaluate(&self, _: f64, _: f64) -> ForcingValue { ForcingValue::default() } }
+//!
+//! let deg20 = 20f64.to_radians();
+//! let pinion = WheelParameters::external(20, 2e-3, deg20, 0.02).build("pinion")?;
+//! let wheel = WheelParameters::external(40, 2e-3, deg20, 0.02).build("wheel")?;
+//! let pair = PairGeometry::new(pinion, wheel)?;
+//! let a = pair.nominal_centre_distance;
+//! let contact = GearContact::new(pair, Box::new(Frictionless), Box::new(Spring), Box::new(Perfect));
+//!
+//! let mut m = ModelBuilder::new();
+//! m.body(BodySpec::new("pinion", 0.2, 4e-5, HOUSING, Joint::revolute(0.0, 0.0)))
+//!     .body(BodySpec::new("wheel", 0.8, 6e-4, HOUSING, Joint::revolute(a, 0.0)))
+//!     .element(GearMesh::new("mesh", "pinion", "wheel", contact))
+//!     .element(AppliedTorque::new("drive", "pinion", Signal::constant(1.0)));
+//! let run = simulate(m.build()?, &SimulationOptions::new(0.01, 1e-3))?;
+//! // The wheel turns the other way, at half the pinion's angle.
+//! let (phi_p, phi_w) = (run.last("pinion.phi").unwrap(), run.last("wheel.phi").unwrap());
+//! assert!((phi_w / phi_p + 0.5).abs() < 1e-3);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+#![deny(missing_docs)]
 
+mod body;
+mod elements;
+mod error;
+mod model;
+mod run;
+mod signal;
+mod simulation;
+mod system;
+mod tree;
+
+pub use body::{BodySpec, Joint, Motion, HOUSING};
+pub use elements::{
+    AppliedForce, AppliedTorque, ChannelSpec, ElementContext, ForceElement, GearMesh, Loads,
+    RotationalSpringDamper, TranslationalSpringDamper,
+};
+pub use error::{ElementError, ModelError, SimulationError};
+pub use model::{Model, ModelBuilder};
+pub use run::{Event, Run, Statistics};
+pub use signal::Signal;
+pub use simulation::{simulate, Method, SimulationOptions};
+pub use tree::{Anchor, BodyTable, FrameState, Kinematics};

@@ -1,0 +1,147 @@
+//! Force elements: everything that acts between bodies without constraining them — gear
+//! contacts, spring-dampers, applied loads. An element reads the tree's kinematics, adds
+//! wrenches to bodies, and may own a discrete mode with guard functions (hybrid element).
+
+mod applied_load;
+mod gear_mesh;
+mod rotational_spring_damper;
+mod translational_spring_damper;
+
+pub use applied_load::{AppliedForce, AppliedTorque};
+pub use gear_mesh::GearMesh;
+pub use rotational_spring_damper::RotationalSpringDamper;
+pub use translational_spring_damper::TranslationalSpringDamper;
+
+use std::fmt::Debug;
+
+use nalgebra::Vector2;
+
+use crate::error::{ElementError, ModelError};
+use crate::tree::{Anchor, BodyTable, FrameState, Kinematics};
+
+/// A recorded signal: its name (without the element prefix) and unit.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct ChannelSpec {
+    /// Signal name, e.g. `mesh.force`.
+    pub name: String,
+    /// Unit, e.g. `N`.
+    pub unit: &'static str,
+}
+
+impl ChannelSpec {
+    /// A channel `name [unit]`.
+    pub fn new(name: impl Into<String>, unit: &'static str) -> Self {
+        Self { name: name.into(), unit }
+    }
+}
+
+/// What an element sees at one instant: the time and every body's frame state.
+#[derive(Debug, Clone, Copy)]
+pub struct ElementContext<'a> {
+    /// Simulation time, s.
+    pub time: f64,
+    /// Kinematics of the tree.
+    pub kinematics: &'a Kinematics,
+}
+
+impl ElementContext<'_> {
+    /// Frame state of an anchor.
+    pub fn frame(&self, anchor: Anchor) -> FrameState {
+        self.kinematics.frame(anchor)
+    }
+}
+
+/// Accumulates the wrenches (force at the frame origin, torque) that elements apply to bodies.
+#[derive(Debug, Clone)]
+pub struct Loads {
+    forces: Vec<Vector2<f64>>,
+    torques: Vec<f64>,
+}
+
+impl Loads {
+    pub(crate) fn new(bodies: usize) -> Self {
+        Self { forces: vec![Vector2::zeros(); bodies], torques: vec![0.0; bodies] }
+    }
+
+    pub(crate) fn clear(&mut self) {
+        self.forces.iter_mut().for_each(|f| *f = Vector2::zeros());
+        self.torques.iter_mut().for_each(|t| *t = 0.0);
+    }
+
+    /// Adds a force at the frame origin and a torque to `anchor` (ignored for the housing).
+    pub fn add(&mut self, anchor: Anchor, force: Vector2<f64>, torque: f64) {
+        if let Anchor::Body(i) = anchor {
+            self.forces[i] += force;
+            self.torques[i] += torque;
+        }
+    }
+
+    /// Adds a force acting at world point `point` of the body (its moment about the origin too).
+    pub fn add_at_point(&mut self, anchor: Anchor, frame: &FrameState, point: Vector2<f64>, force: Vector2<f64>) {
+        let r = point - frame.position;
+        self.add(anchor, force, r.x * force.y - r.y * force.x);
+    }
+
+    /// Total force on body `i`, N.
+    pub fn force(&self, i: usize) -> Vector2<f64> {
+        self.forces[i]
+    }
+
+    /// Total torque on body `i`, N·m.
+    pub fn torque(&self, i: usize) -> f64 {
+        self.torques[i]
+    }
+}
+
+/// A force element of a planar model.
+///
+/// `apply` runs inside the ODE right-hand side: it must not allocate. Discrete modes change
+/// only in `update_mode`, called at located events (sign changes of `guards`).
+pub trait ForceElement: Debug + Send + Sync {
+    /// The element's unique name (prefix of its channels).
+    fn name(&self) -> &str;
+
+    /// Resolves the body names the element refers to.
+    fn bind(&mut self, bodies: &BodyTable) -> Result<(), ModelError>;
+
+    /// Called once before the run: `reference` is the configuration with every joint
+    /// coordinate zero (where meshes are assembled), `initial` the initial state.
+    fn prepare(&mut self, _reference: &ElementContext, _initial: &ElementContext) -> Result<(), ModelError> {
+        Ok(())
+    }
+
+    /// Adds the element's wrenches to `loads`.
+    fn apply(&self, ctx: &ElementContext, loads: &mut Loads) -> Result<(), ElementError>;
+
+    /// Channels the element records, in the order `record` writes them.
+    fn channels(&self) -> Vec<ChannelSpec> {
+        vec![]
+    }
+
+    /// Appends the values of `channels()` at this instant.
+    fn record(&self, _ctx: &ElementContext, _out: &mut Vec<f64>) {}
+
+    /// Number of guard functions (root functions) of the element.
+    fn guard_count(&self) -> usize {
+        0
+    }
+
+    /// Writes the guard values; an event is located where one changes sign.
+    fn guards(&self, _ctx: &ElementContext, _out: &mut [f64]) {}
+
+    /// Sets the mode implied by the state after an event; returns the new mode's name when
+    /// it changed.
+    fn update_mode(&mut self, _ctx: &ElementContext) -> Option<&'static str> {
+        None
+    }
+
+    /// The current mode in words (for error messages); `-` for elements without modes.
+    fn mode_name(&self) -> &'static str {
+        "-"
+    }
+
+    /// Times at which the element's inputs jump (restart points for the integrator).
+    fn breakpoints(&self) -> Vec<f64> {
+        vec![]
+    }
+}

@@ -1,0 +1,266 @@
+//! Time signals that drive sources and prescribed motions (MSL Blocks.Sources semantics).
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::ModelError;
+
+/// A scalar function of time, with its first and second derivatives.
+///
+/// Discontinuities (steps, ramp corners, table points) are reported by
+/// [`Signal::breakpoints`], so the integrator restarts there instead of stepping across.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "signal", rename_all = "snake_case", deny_unknown_fields)]
+pub enum Signal {
+    /// y = value.
+    Constant {
+        /// The constant value.
+        value: f64,
+    },
+    /// y = offset for t < start_time, offset + height afterwards.
+    Step {
+        /// Height of the step.
+        height: f64,
+        /// Value before the step.
+        #[serde(default)]
+        offset: f64,
+        /// Time of the step, s.
+        #[serde(default)]
+        start_time: f64,
+    },
+    /// y = offset, rising linearly by `height` over `duration` from `start_time`, then held.
+    Ramp {
+        /// Total rise.
+        height: f64,
+        /// Duration of the rise, s (> 0).
+        duration: f64,
+        /// Value before the ramp.
+        #[serde(default)]
+        offset: f64,
+        /// Start of the ramp, s.
+        #[serde(default)]
+        start_time: f64,
+    },
+    /// y = offset + amplitude sin(2π f (t − start_time) + phase) for t ≥ start_time, else offset.
+    Sine {
+        /// Amplitude.
+        amplitude: f64,
+        /// Frequency f, Hz.
+        frequency: f64,
+        /// Phase, rad.
+        #[serde(default)]
+        phase: f64,
+        /// Offset.
+        #[serde(default)]
+        offset: f64,
+        /// Start time, s.
+        #[serde(default)]
+        start_time: f64,
+    },
+    /// Piecewise-linear interpolation of (t, y) points with strictly increasing t; held
+    /// constant before the first and after the last point.
+    Table {
+        /// The (time s, value) points.
+        points: Vec<[f64; 2]>,
+    },
+}
+
+impl Signal {
+    /// A constant signal.
+    pub fn constant(value: f64) -> Self {
+        Signal::Constant { value }
+    }
+
+    /// Checks every number; `field` prefixes the names in errors.
+    pub fn validate(&self, field: &str) -> Result<(), ModelError> {
+        let finite = |name: &str, v: f64| {
+            if v.is_finite() {
+                Ok(())
+            } else {
+                Err(ModelError::invalid(format!("{field}.{name}"), v, "finite"))
+            }
+        };
+        match self {
+            Signal::Constant { value } => finite("value", *value),
+            Signal::Step { height, offset, start_time } => {
+                finite("height", *height)?;
+                finite("offset", *offset)?;
+                finite("start_time", *start_time)
+            }
+            Signal::Ramp { height, duration, offset, start_time } => {
+                finite("height", *height)?;
+                finite("offset", *offset)?;
+                finite("start_time", *start_time)?;
+                if duration.is_finite() && *duration > 0.0 {
+                    Ok(())
+                } else {
+                    Err(ModelError::invalid(format!("{field}.duration"), *duration, "finite and > 0"))
+                }
+            }
+            Signal::Sine { amplitude, frequency, phase, offset, start_time } => {
+                finite("amplitude", *amplitude)?;
+                finite("frequency", *frequency)?;
+                finite("phase", *phase)?;
+                finite("offset", *offset)?;
+                finite("start_time", *start_time)
+            }
+            Signal::Table { points } => {
+                if points.len() < 2 {
+                    return Err(ModelError::invalid(
+                        format!("{field}.points"),
+                        points.len() as f64,
+                        "at least two points",
+                    ));
+                }
+                for (i, p) in points.iter().enumerate() {
+                    finite(&format!("points[{i}].t"), p[0])?;
+                    finite(&format!("points[{i}].y"), p[1])?;
+                    if i > 0 && p[0] <= points[i - 1][0] {
+                        return Err(ModelError::invalid(
+                            format!("{field}.points[{i}].t"),
+                            p[0],
+                            "strictly increasing",
+                        ));
+                    }
+                }
+                Ok(())
+            }
+        }
+    }
+
+    /// Value y(t).
+    pub fn value(&self, t: f64) -> f64 {
+        match self {
+            Signal::Constant { value } => *value,
+            Signal::Step { height, offset, start_time } => {
+                offset + if t < *start_time { 0.0 } else { *height }
+            }
+            Signal::Ramp { height, duration, offset, start_time } => {
+                offset + height * ((t - start_time) / duration).clamp(0.0, 1.0)
+            }
+            Signal::Sine { amplitude, frequency, phase, offset, start_time } => {
+                if t < *start_time {
+                    *offset
+                } else {
+                    offset
+                        + amplitude
+                            * (2.0 * std::f64::consts::PI * frequency * (t - start_time) + phase)
+                                .sin()
+                }
+            }
+            Signal::Table { points } => {
+                let (first, last) = (points[0], points[points.len() - 1]);
+                if t <= first[0] {
+                    return first[1];
+                }
+                if t >= last[0] {
+                    return last[1];
+                }
+                let i = points.partition_point(|p| p[0] <= t);
+                let (p0, p1) = (points[i - 1], points[i]);
+                p0[1] + (p1[1] - p0[1]) * (t - p0[0]) / (p1[0] - p0[0])
+            }
+        }
+    }
+
+    /// First derivative dy/dt (right-sided at breakpoints).
+    pub fn derivative(&self, t: f64) -> f64 {
+        match self {
+            Signal::Constant { .. } | Signal::Step { .. } => 0.0,
+            Signal::Ramp { height, duration, start_time, .. } => {
+                if t >= *start_time && t < start_time + duration {
+                    height / duration
+                } else {
+                    0.0
+                }
+            }
+            Signal::Sine { amplitude, frequency, phase, start_time, .. } => {
+                if t < *start_time {
+                    0.0
+                } else {
+                    let w = 2.0 * std::f64::consts::PI * frequency;
+                    amplitude * w * (w * (t - start_time) + phase).cos()
+                }
+            }
+            Signal::Table { points } => {
+                let (first, last) = (points[0], points[points.len() - 1]);
+                if t < first[0] || t >= last[0] {
+                    return 0.0;
+                }
+                let i = points.partition_point(|p| p[0] <= t);
+                let (p0, p1) = (points[i - 1], points[i]);
+                (p1[1] - p0[1]) / (p1[0] - p0[0])
+            }
+        }
+    }
+
+    /// Second derivative d²y/dt² (zero on piecewise-linear segments).
+    pub fn second_derivative(&self, t: f64) -> f64 {
+        match self {
+            Signal::Sine { amplitude, frequency, phase, start_time, .. } if t >= *start_time => {
+                let w = 2.0 * std::f64::consts::PI * frequency;
+                -amplitude * w * w * (w * (t - start_time) + phase).sin()
+            }
+            _ => 0.0,
+        }
+    }
+
+    /// Times at which the signal or its derivative jumps.
+    pub fn breakpoints(&self) -> Vec<f64> {
+        match self {
+            Signal::Constant { .. } => vec![],
+            Signal::Step { start_time, .. } | Signal::Sine { start_time, .. } => vec![*start_time],
+            Signal::Ramp { duration, start_time, .. } => vec![*start_time, start_time + duration],
+            Signal::Table { points } => points.iter().map(|p| p[0]).collect(),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+
+    #[test]
+    fn ramp_and_step_values() {
+        let r = Signal::Ramp { height: 15.0, duration: 1.0, offset: 0.0, start_time: 0.0 };
+        assert_eq!(r.value(0.5), 7.5);
+        assert_eq!(r.value(3.0), 15.0);
+        assert_eq!(r.derivative(0.5), 15.0);
+        assert_eq!(r.derivative(1.5), 0.0);
+        let s = Signal::Step { height: 1.0, offset: 0.0, start_time: 0.5 };
+        assert_eq!((s.value(0.49), s.value(0.5)), (0.0, 1.0));
+        assert_eq!(s.breakpoints(), vec![0.5]);
+    }
+
+    #[test]
+    fn sine_derivatives_are_consistent() {
+        let s = Signal::Sine { amplitude: 2.0, frequency: 0.5, phase: 0.3, offset: 1.0, start_time: 0.0 };
+        let (t, h) = (0.7, 1e-6);
+        assert_relative_eq!(s.derivative(t), (s.value(t + h) - s.value(t - h)) / (2.0 * h), epsilon = 1e-7);
+        assert_relative_eq!(
+            s.second_derivative(t),
+            (s.derivative(t + h) - s.derivative(t - h)) / (2.0 * h),
+            epsilon = 1e-6
+        );
+    }
+
+    #[test]
+    fn table_interpolates_and_validates() {
+        let t = Signal::Table { points: vec![[0.0, 0.0], [1.0, 2.0], [2.0, 2.0]] };
+        t.validate("load").unwrap();
+        assert_eq!(t.value(0.25), 0.5);
+        assert_eq!(t.value(5.0), 2.0);
+        assert_eq!(t.derivative(0.5), 2.0);
+        let bad = Signal::Table { points: vec![[0.0, 0.0], [0.0, 1.0]] };
+        let e = bad.validate("load").unwrap_err().to_string();
+        assert!(e.contains("load.points[1].t"), "{e}");
+        let e = Signal::constant(f64::NAN).validate("drive").unwrap_err().to_string();
+        assert!(e.contains("drive.value") && e.contains("NaN"), "{e}");
+    }
+
+    #[test]
+    fn serde_by_kind() {
+        let s: Signal = serde_json::from_str(r#"{"signal":"ramp","height":15,"duration":1}"#).unwrap();
+        assert_eq!(s.value(1.0), 15.0);
+    }
+}

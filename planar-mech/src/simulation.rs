@@ -1,0 +1,325 @@
+//! The hybrid simulation: diffsol's stiff integrators (BDF, ESDIRK34) stepped by hand, with
+//! located events (element guards), mode switches, restarts at signal breakpoints, dense
+//! output on a fixed grid, and statistics.
+
+use std::cell::RefCell;
+
+use diffsol::{
+    NalgebraLU, NalgebraMat, NalgebraVec, OdeBuilder, OdeEquations, OdeSolverMethod,
+    OdeSolverStopReason, Vector,
+};
+use serde::{Deserialize, Serialize};
+
+use crate::body::Motion;
+use crate::elements::ElementContext;
+use crate::error::SimulationError;
+use crate::model::Model;
+use crate::run::{Event, Run, Statistics};
+use crate::system::System;
+
+type Matrix = NalgebraMat<f64>;
+type State = NalgebraVec<f64>;
+
+/// The stiff integration method.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Method {
+    /// Variable-order BDF (default).
+    #[default]
+    Bdf,
+    /// Four-stage, third-order ESDIRK (a one-step cross-check; restarts cheaply at events).
+    Esdirk34,
+}
+
+/// Options of a run.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct SimulationOptions {
+    /// End time, s.
+    pub end_time: f64,
+    /// Interval of the output grid, s.
+    pub output_interval: f64,
+    /// Relative tolerance.
+    pub rtol: f64,
+    /// Absolute tolerance (all states).
+    pub atol: f64,
+    /// Integration method.
+    pub method: Method,
+    /// Maximum number of internal steps.
+    pub max_steps: usize,
+    /// First step size, s.
+    pub initial_step: f64,
+    /// Chattering limit: more than this many events of one element ...
+    pub chatter_events: usize,
+    /// ... within this window (s) stops the run with [`SimulationError::Chattering`].
+    pub chatter_window: f64,
+}
+
+impl Default for SimulationOptions {
+    fn default() -> Self {
+        Self {
+            end_time: 1.0,
+            output_interval: 1e-3,
+            rtol: 1e-6,
+            atol: 1e-9,
+            method: Method::Bdf,
+            max_steps: 10_000_000,
+            initial_step: 1e-6,
+            chatter_events: 1000,
+            chatter_window: 1e-3,
+        }
+    }
+}
+
+impl SimulationOptions {
+    /// Options ending at `end_time` with output every `output_interval`.
+    pub fn new(end_time: f64, output_interval: f64) -> Self {
+        Self { end_time, output_interval, ..Self::default() }
+    }
+
+    fn validate(&self) -> Result<(), SimulationError> {
+        let positive = |field: &'static str, value: f64| {
+            if value.is_finite() && value > 0.0 {
+                Ok(())
+            } else {
+                Err(SimulationError::InvalidOption { field, value, requirement: "finite and > 0" })
+            }
+        };
+        positive("end_time", self.end_time)?;
+        positive("output_interval", self.output_interval)?;
+        positive("rtol", self.rtol)?;
+        positive("atol", self.atol)?;
+        positive("initial_step", self.initial_step)?;
+        positive("chatter_window", self.chatter_window)
+    }
+}
+
+/// Simulates `model` from t = 0 to `options.end_time`.
+pub fn simulate(model: Model, options: &SimulationOptions) -> Result<Run, SimulationError> {
+    options.validate()?;
+    let system = RefCell::new(System::new(model));
+    let (n, x0, roots) = {
+        let s = system.borrow();
+        (s.state_count(), s.initial_state(), s.guard_count())
+    };
+    let solver_error = |e: diffsol::error::DiffsolError| SimulationError::Solver { time: 0.0, cause: e.to_string() };
+    let mut problem = OdeBuilder::<Matrix>::new()
+        .t0(0.0)
+        .rtol(options.rtol)
+        .atol([options.atol])
+        .h0(options.initial_step)
+        .rhs_implicit(
+            |x, _p, t, dx| system.borrow_mut().derivative(t, x, dx),
+            |x, _p, t, v, jv| system.borrow_mut().jacobian_vector(t, x, v, jv),
+        )
+        .init(|_p, _t, y| y.copy_from_slice(&x0), n)
+        .root(|x, _p, t, g| system.borrow_mut().guards(t, x, g), roots)
+        .build()
+        .map_err(solver_error)?;
+    problem.ode_options.max_number_timesteps = options.max_steps;
+    match options.method {
+        Method::Bdf => drive(problem.bdf::<NalgebraLU<f64>>().map_err(solver_error)?, &system, options),
+        Method::Esdirk34 => drive(problem.esdirk34::<NalgebraLU<f64>>().map_err(solver_error)?, &system, options),
+    }
+}
+
+/// The event loop over diffsol's `step()`.
+fn drive<'a, Eqn, S>(mut solver: S, system: &RefCell<System>, options: &SimulationOptions) -> Result<Run, SimulationError>
+where
+    Eqn: OdeEquations<T = f64, V = State> + 'a,
+    S: OdeSolverMethod<'a, Eqn>,
+{
+    let mut recorder = Recorder::new(&system.borrow());
+    let end = options.end_time;
+    let grid_count = (end / options.output_interval).round() as usize;
+    let grid = |i: usize| (i as f64 * options.output_interval).min(end);
+    let mut next_grid = 0;
+    let mut breakpoints = system.borrow().breakpoints(end);
+    breakpoints.reverse();
+    let mut restarts = 0;
+    let mut events_per_element = vec![0usize; system.borrow().model.elements.len()];
+    let mut recent: Vec<Vec<f64>> = vec![vec![]; events_per_element.len()];
+    let fail = |system: &RefCell<System>, t: f64, cause: String| -> SimulationError {
+        match system.borrow_mut().failure.take() {
+            Some(f) => SimulationError::Element { time: f.time, element: f.element, mode: f.mode, cause: f.cause },
+            None => SimulationError::Solver { time: t, cause },
+        }
+    };
+    loop {
+        let t_now = solver.state().t;
+        let stop = breakpoints.last().copied().filter(|&b| b < end).unwrap_or(end);
+        solver.set_stop_time(stop).map_err(|e| fail(system, t_now, e.to_string()))?;
+        let reached = loop {
+            let reason = solver.step().map_err(|e| fail(system, solver.state().t, e.to_string()))?;
+            if let Some(f) = system.borrow_mut().failure.take() {
+                return Err(SimulationError::Element { time: f.time, element: f.element, mode: f.mode, cause: f.cause });
+            }
+            match reason {
+                OdeSolverStopReason::InternalTimestep => {
+                    let t = solver.state().t;
+                    while next_grid <= grid_count && grid(next_grid) <= t {
+                        let y = solver.interpolate(grid(next_grid)).map_err(|e| fail(system, t, e.to_string()))?;
+                        recorder.sample(system, grid(next_grid), y.batch_as_slice(0));
+                        next_grid += 1;
+                    }
+                }
+                OdeSolverStopReason::TstopReached => break solver.state().t,
+                OdeSolverStopReason::RootFound(t_root, _) => {
+                    while next_grid <= grid_count && grid(next_grid) < t_root {
+                        let y = solver.interpolate(grid(next_grid)).map_err(|e| fail(system, t_root, e.to_string()))?;
+                        recorder.sample(system, grid(next_grid), y.batch_as_slice(0));
+                        next_grid += 1;
+                    }
+                    solver.state_mut_back(t_root).map_err(|e| fail(system, t_root, e.to_string()))?;
+                    let y = solver.state().y.clone_as_vec();
+                    recorder.sample(system, t_root, &y);
+                    let changed = system.borrow_mut().update_modes(t_root, &y);
+                    for (element, mode) in changed {
+                        events_per_element[element] += 1;
+                        let name = system.borrow().model.elements[element].name().to_string();
+                        let times = &mut recent[element];
+                        times.push(t_root);
+                        times.retain(|&t| t > t_root - options.chatter_window);
+                        if times.len() > options.chatter_events {
+                            return Err(SimulationError::Chattering {
+                                element: name,
+                                count: times.len(),
+                                from: times[0],
+                                to: t_root,
+                            });
+                        }
+                        recorder.run.events.push(Event { time: t_root, element: name, mode });
+                    }
+                    restart(&mut solver, system, t_root, &y);
+                    recorder.sample(system, t_root, &y);
+                }
+            }
+        };
+        // Grid points up to the stop time (the solver sits exactly at `reached`).
+        while next_grid <= grid_count && grid(next_grid) <= reached {
+            let y = solver.interpolate(grid(next_grid)).map_err(|e| fail(system, reached, e.to_string()))?;
+            recorder.sample(system, grid(next_grid), y.batch_as_slice(0));
+            next_grid += 1;
+        }
+        if reached >= end {
+            break;
+        }
+        breakpoints.pop();
+        restarts += 1;
+        let y = solver.state().y.clone_as_vec();
+        system.borrow_mut().invalidate_cache();
+        restart(&mut solver, system, reached, &y);
+    }
+    let stats = solver.get_statistics();
+    let system = system.borrow();
+    recorder.run.statistics = Statistics {
+        steps: stats.number_of_steps,
+        rejected_steps: stats.number_of_error_test_failures,
+        nonlinear_failures: stats.number_of_nonlinear_solver_fails,
+        rhs_evaluations: system.counters.rhs - recorder.sampling_evaluations,
+        jacobian_vector_products: system.counters.jvp,
+        jacobian_evaluations: stats.number_of_linear_solver_setups,
+        events_per_element: system
+            .model
+            .elements
+            .iter()
+            .zip(&events_per_element)
+            .filter(|(e, _)| e.guard_count() > 0)
+            .map(|(e, &n)| (e.name().to_string(), n))
+            .collect(),
+        restarts,
+    };
+    Ok(recorder.run)
+}
+
+/// Writes the state back with a consistent derivative for the new mode, so the solver restarts.
+fn restart<'a, Eqn, S>(solver: &mut S, system: &RefCell<System>, t: f64, y: &[f64])
+where
+    Eqn: OdeEquations<T = f64, V = State> + 'a,
+    S: OdeSolverMethod<'a, Eqn>,
+{
+    let mut dy = vec![0.0; y.len()];
+    system.borrow_mut().derivative(t, y, &mut dy);
+    let state = solver.state_mut();
+    state.y.copy_from(&State::from_slice(y, state.y.context().clone()));
+    state.dy.copy_from(&State::from_slice(&dy, state.dy.context().clone()));
+}
+
+/// Samples channels into a [`Run`].
+struct Recorder {
+    run: Run,
+    sampling_evaluations: usize,
+    has_position: Vec<bool>,
+    row: Vec<f64>,
+}
+
+impl Recorder {
+    fn new(system: &System) -> Self {
+        let tree = &system.model.tree;
+        // A body has meaningful position channels when it or a descendant has mass.
+        let mut subtree_mass: Vec<f64> = tree.bodies.iter().map(|b| b.mass).collect();
+        for (i, b) in tree.bodies.iter().enumerate().rev() {
+            if let Some(p) = b.parent {
+                subtree_mass[p] += subtree_mass[i];
+            }
+        }
+        let has_position: Vec<bool> = subtree_mass.iter().map(|&m| m > 0.0).collect();
+        let mut channels = vec![];
+        for (b, &pos) in tree.bodies.iter().zip(&has_position) {
+            channels.push((format!("{}.phi", b.name), "rad"));
+            channels.push((format!("{}.w", b.name), "rad/s"));
+            if pos {
+                for (c, unit) in [("x", "m"), ("y", "m"), ("vx", "m/s"), ("vy", "m/s"), ("bearing.fx", "N"), ("bearing.fy", "N")] {
+                    channels.push((format!("{}.{c}", b.name), unit));
+                }
+            }
+        }
+        for e in &system.model.elements {
+            channels.extend(e.channels().into_iter().map(|c| (c.name, c.unit)));
+        }
+        let columns = vec![vec![]; channels.len()];
+        Self {
+            run: Run { channels, columns, ..Run::default() },
+            sampling_evaluations: 0,
+            has_position,
+            row: vec![],
+        }
+    }
+
+    fn sample(&mut self, system: &RefCell<System>, t: f64, x: &[f64]) {
+        let mut s = system.borrow_mut();
+        let mut dx = vec![0.0; x.len()];
+        s.derivative(t, x, &mut dx);
+        s.failure = None;
+        self.sampling_evaluations += 1;
+        let bearings = s.joint_forces();
+        self.row.clear();
+        for (i, f) in s.kin.frames.iter().enumerate() {
+            self.row.extend([f.angle, f.angular_velocity]);
+            if self.has_position[i] {
+                self.row.extend([f.position.x, f.position.y, f.velocity.x, f.velocity.y, bearings[i].x, bearings[i].y]);
+            }
+        }
+        let ctx = ElementContext { time: t, kinematics: &s.kin };
+        for e in &s.model.elements {
+            e.record(&ctx, &mut self.row);
+        }
+        self.run.push_row(t, &self.row);
+    }
+}
+
+impl System {
+    /// Sorted, distinct signal breakpoints in (0, end) of all elements and motions.
+    fn breakpoints(&self, end: f64) -> Vec<f64> {
+        let mut b: Vec<f64> = self.model.elements.iter().flat_map(|e| e.breakpoints()).collect();
+        for m in &self.model.tree.motions {
+            if let Motion::Position { signal } | Motion::Speed { signal } | Motion::Acceleration { signal } = m {
+                b.extend(signal.breakpoints());
+            }
+        }
+        b.retain(|&t| t > 0.0 && t < end);
+        b.sort_by(f64::total_cmp);
+        b.dedup();
+        b
+    }
+}

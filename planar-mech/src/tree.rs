@@ -1,0 +1,368 @@
+//! The kinematic tree: bodies on joints in minimal coordinates, and its forward kinematics
+//! (frame states, point Jacobians and velocity-product accelerations) evaluated once per RHS.
+
+use std::collections::HashMap;
+
+use nalgebra::{DMatrix, Matrix2, Vector2, Vector3};
+
+use crate::body::{BodySpec, Joint, Motion, HOUSING};
+use crate::error::ModelError;
+
+/// Planar pose and velocity of a body frame (world frame, SI units).
+pub type FrameState = gear_core::WheelState;
+
+/// Where an element attaches: the housing (fixed) or a body of the tree.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Anchor {
+    /// The fixed housing (world frame).
+    Housing,
+    /// A body, by its index in the tree.
+    Body(usize),
+}
+
+/// A validated body of the tree.
+#[derive(Debug, Clone)]
+pub(crate) struct TreeBody {
+    pub name: String,
+    pub mass: f64,
+    pub inertia: f64,
+    pub parent: Option<usize>,
+    pub joint: Joint,
+    pub first_dof: usize,
+    /// The body's own and all ancestors' coordinates (the non-zero Jacobian columns).
+    pub dofs: Vec<usize>,
+}
+
+/// Looks up bodies by name while elements bind to them.
+#[derive(Debug, Clone, Default)]
+pub struct BodyTable {
+    index: HashMap<String, usize>,
+}
+
+impl BodyTable {
+    /// The anchor called `name` (`housing` or a body), or an error naming `owner`.
+    pub fn resolve(&self, owner: &str, name: &str) -> Result<Anchor, ModelError> {
+        if name == HOUSING {
+            return Ok(Anchor::Housing);
+        }
+        self.index
+            .get(name)
+            .map(|&i| Anchor::Body(i))
+            .ok_or_else(|| ModelError::UnknownBody {
+                owner: owner.to_string(),
+                name: name.to_string(),
+            })
+    }
+}
+
+/// The joint tree in topological order (parents before children).
+#[derive(Debug, Clone)]
+pub(crate) struct Tree {
+    pub bodies: Vec<TreeBody>,
+    pub dof_count: usize,
+    pub initial_position: Vec<f64>,
+    pub initial_speed: Vec<f64>,
+    pub motions: Vec<Motion>,
+    pub table: BodyTable,
+}
+
+fn finite(field: String, v: f64) -> Result<f64, ModelError> {
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(ModelError::invalid(field, v, "finite"))
+    }
+}
+
+impl Tree {
+    /// Validates the specs, resolves parents, detects cycles and orders the bodies.
+    pub fn new(specs: &[BodySpec]) -> Result<Self, ModelError> {
+        let mut by_name: HashMap<&str, usize> = HashMap::new();
+        for (i, s) in specs.iter().enumerate() {
+            if s.name == HOUSING || by_name.insert(&s.name, i).is_some() {
+                return Err(ModelError::DuplicateBody(s.name.clone()));
+            }
+            for (field, v) in [("mass", s.mass), ("inertia", s.inertia)] {
+                if !(v.is_finite() && v >= 0.0) {
+                    return Err(ModelError::invalid(format!("{}.{field}", s.name), v, "finite and >= 0"));
+                }
+            }
+            let o = s.joint.offset();
+            finite(format!("{}.joint.offset[0]", s.name), o.x)?;
+            finite(format!("{}.joint.offset[1]", s.name), o.y)?;
+            match &s.joint {
+                Joint::Prismatic { axis, .. } => {
+                    let n = Vector2::new(axis[0], axis[1]).norm();
+                    if !(n.is_finite() && n > 0.0) {
+                        return Err(ModelError::invalid(format!("{}.joint.axis", s.name), n, "a finite non-zero vector"));
+                    }
+                }
+                Joint::Rigid { angle, .. } => {
+                    finite(format!("{}.joint.angle", s.name), *angle)?;
+                }
+                _ => {}
+            }
+            let dofs = s.joint.dofs();
+            for (field, v) in [("initial_position", &s.initial_position), ("initial_speed", &s.initial_speed)] {
+                if v.len() > dofs {
+                    return Err(ModelError::invalid(format!("{}.{field}", s.name), v.len() as f64, "at most one value per joint coordinate"));
+                }
+                for (k, x) in v.iter().enumerate() {
+                    finite(format!("{}.{field}[{k}]", s.name), *x)?;
+                }
+            }
+            if s.motion.len() > dofs {
+                return Err(ModelError::invalid(format!("{}.motion", s.name), s.motion.len() as f64, "at most one motion per joint coordinate"));
+            }
+            for (k, m) in s.motion.iter().enumerate() {
+                match m {
+                    Motion::Free => {}
+                    Motion::Position { signal } | Motion::Speed { signal } | Motion::Acceleration { signal } => {
+                        signal.validate(&format!("{}.motion[{k}].signal", s.name))?
+                    }
+                }
+            }
+        }
+        let mut parent_of = Vec::with_capacity(specs.len());
+        for s in specs {
+            parent_of.push(if s.parent == HOUSING {
+                None
+            } else {
+                Some(*by_name.get(s.parent.as_str()).ok_or_else(|| ModelError::UnknownBody {
+                    owner: format!("{}.joint", s.name),
+                    name: s.parent.clone(),
+                })?)
+            });
+        }
+        // Depth-first ordering; a body visited twice on the current path closes a cycle.
+        let mut order = Vec::with_capacity(specs.len());
+        let mut state = vec![0u8; specs.len()]; // 0 new, 1 on path, 2 done
+        for start in 0..specs.len() {
+            let mut path = vec![];
+            let mut i = start;
+            loop {
+                match state[i] {
+                    2 => break,
+                    1 => {
+                        let pos = path.iter().position(|&p| p == i).unwrap_or(0);
+                        return Err(ModelError::Cycle(path[pos..].iter().map(|&p: &usize| specs[p].name.clone()).collect()));
+                    }
+                    _ => {}
+                }
+                state[i] = 1;
+                path.push(i);
+                match parent_of[i] {
+                    Some(p) => i = p,
+                    None => break,
+                }
+            }
+            for &p in path.iter().rev() {
+                if state[p] != 2 {
+                    state[p] = 2;
+                    order.push(p);
+                }
+            }
+        }
+        let mut new_index = vec![0; specs.len()];
+        for (new, &old) in order.iter().enumerate() {
+            new_index[old] = new;
+        }
+        let mut bodies: Vec<TreeBody> = Vec::with_capacity(specs.len());
+        let (mut q0, mut u0, mut motions) = (vec![], vec![], vec![]);
+        let mut table = BodyTable::default();
+        for &old in &order {
+            let s = &specs[old];
+            let parent = parent_of[old].map(|p| new_index[p]);
+            let first_dof = q0.len();
+            let n = s.joint.dofs();
+            for k in 0..n {
+                q0.push(s.initial_position.get(k).copied().unwrap_or(0.0));
+                u0.push(s.initial_speed.get(k).copied().unwrap_or(0.0));
+                motions.push(s.motion.get(k).cloned().unwrap_or_default());
+            }
+            let mut dofs = parent.map(|p| bodies[p].dofs.clone()).unwrap_or_default();
+            dofs.extend(first_dof..first_dof + n);
+            let joint = match &s.joint {
+                Joint::Prismatic { offset, axis } => {
+                    let a = Vector2::new(axis[0], axis[1]).normalize();
+                    Joint::Prismatic { offset: *offset, axis: [a.x, a.y] }
+                }
+                j => j.clone(),
+            };
+            table.index.insert(s.name.clone(), bodies.len());
+            bodies.push(TreeBody {
+                name: s.name.clone(),
+                mass: s.mass,
+                inertia: s.inertia,
+                parent,
+                joint,
+                first_dof,
+                dofs,
+            });
+        }
+        Ok(Self {
+            dof_count: q0.len(),
+            bodies,
+            initial_position: q0,
+            initial_speed: u0,
+            motions,
+            table,
+        })
+    }
+
+    /// Fresh kinematics storage for this tree.
+    pub fn kinematics(&self) -> Kinematics {
+        Kinematics {
+            frames: vec![FrameState::default(); self.bodies.len()],
+            jacobian: DMatrix::zeros(3 * self.bodies.len(), self.dof_count),
+            bias: vec![Vector3::zeros(); self.bodies.len()],
+        }
+    }
+
+    /// Forward kinematics at coordinates `q` and rates `u` (no allocation).
+    pub fn forward(&self, q: &[f64], u: &[f64], kin: &mut Kinematics) {
+        let perp = |v: Vector2<f64>| Vector2::new(-v.y, v.x);
+        for (i, b) in self.bodies.iter().enumerate() {
+            let (parent, c_parent) = match b.parent {
+                Some(p) => (kin.frames[p], kin.bias[p]),
+                None => (FrameState::default(), Vector3::zeros()),
+            };
+            let rot = Matrix2::new(parent.angle.cos(), -parent.angle.sin(), parent.angle.sin(), parent.angle.cos());
+            let w = parent.angular_velocity;
+            let k = b.first_dof;
+            // Offset d from the parent origin to the child origin, and its rate relative to the parent.
+            let (d, d_rel_rate, angle, omega) = match &b.joint {
+                Joint::Revolute { .. } => (rot * b.joint.offset(), Vector2::zeros(), parent.angle + q[k], w + u[k]),
+                Joint::Prismatic { axis, .. } => {
+                    let a = rot * Vector2::new(axis[0], axis[1]);
+                    (rot * b.joint.offset() + a * q[k], a * u[k], parent.angle, w)
+                }
+                Joint::Planar { .. } => (
+                    rot * (b.joint.offset() + Vector2::new(q[k], q[k + 1])),
+                    rot * Vector2::new(u[k], u[k + 1]),
+                    parent.angle + q[k + 2],
+                    w + u[k + 2],
+                ),
+                Joint::Rigid { angle, .. } => (rot * b.joint.offset(), Vector2::zeros(), parent.angle + angle, w),
+            };
+            kin.frames[i] = FrameState {
+                position: parent.position + d,
+                angle,
+                velocity: parent.velocity + perp(d) * w + d_rel_rate,
+                angular_velocity: omega,
+            };
+            let pd = perp(d);
+            let c_xy = Vector2::new(c_parent.x, c_parent.y) + pd * c_parent.z - d * (w * w) + perp(d_rel_rate) * (2.0 * w);
+            kin.bias[i] = Vector3::new(c_xy.x, c_xy.y, c_parent.z);
+            let r = 3 * i;
+            if let Some(p) = b.parent {
+                let rp = 3 * p;
+                for &col in &self.bodies[p].dofs {
+                    let jt = kin.jacobian[(rp + 2, col)];
+                    kin.jacobian[(r, col)] = kin.jacobian[(rp, col)] + pd.x * jt;
+                    kin.jacobian[(r + 1, col)] = kin.jacobian[(rp + 1, col)] + pd.y * jt;
+                    kin.jacobian[(r + 2, col)] = jt;
+                }
+            }
+            match &b.joint {
+                Joint::Revolute { .. } => kin.jacobian[(r + 2, k)] = 1.0,
+                Joint::Prismatic { axis, .. } => {
+                    let a = rot * Vector2::new(axis[0], axis[1]);
+                    kin.jacobian[(r, k)] = a.x;
+                    kin.jacobian[(r + 1, k)] = a.y;
+                }
+                Joint::Planar { .. } => {
+                    for j in 0..2 {
+                        kin.jacobian[(r, k + j)] = rot[(0, j)];
+                        kin.jacobian[(r + 1, k + j)] = rot[(1, j)];
+                    }
+                    kin.jacobian[(r + 2, k + 2)] = 1.0;
+                }
+                Joint::Rigid { .. } => {}
+            }
+        }
+    }
+}
+
+/// Frame states, point Jacobians ∂(x, y, φ)/∂u (3 rows per body) and the accelerations at
+/// u̇ = 0 (velocity-product terms) of every body.
+#[derive(Debug, Clone)]
+pub struct Kinematics {
+    /// Pose and velocity of each body frame.
+    pub frames: Vec<FrameState>,
+    /// Rows 3i..3i+3 hold the Jacobian of body i's (x, y, φ) with respect to the rates u.
+    pub jacobian: DMatrix<f64>,
+    /// Acceleration of each body's (x, y, φ) when u̇ = 0 (centripetal and Coriolis terms).
+    pub bias: Vec<Vector3<f64>>,
+}
+
+impl Kinematics {
+    /// The frame state of an anchor (the housing is at rest at the origin).
+    pub fn frame(&self, anchor: Anchor) -> FrameState {
+        match anchor {
+            Anchor::Housing => FrameState::default(),
+            Anchor::Body(i) => self.frames[i],
+        }
+    }
+}
+
+impl Tree {
+    /// Adds the mass matrix M = Σ Jᵀ diag(m, m, J) J of all bodies to `mass` (no allocation).
+    pub fn add_mass_matrix(&self, kin: &Kinematics, mass: &mut DMatrix<f64>) {
+        let j = &kin.jacobian;
+        for (i, b) in self.bodies.iter().enumerate() {
+            let r = 3 * i;
+            for &k in &b.dofs {
+                for &l in &b.dofs {
+                    mass[(k, l)] += b.mass * (j[(r, k)] * j[(r, l)] + j[(r + 1, k)] * j[(r + 1, l)])
+                        + b.inertia * j[(r + 2, k)] * j[(r + 2, l)];
+                }
+            }
+        }
+    }
+
+    /// Adds the generalised forces Σ Jᵀ (w − diag(m, m, J) c) of the applied wrenches w
+    /// (including gravity) to `forces` (no allocation).
+    pub fn add_generalized_forces(
+        &self,
+        kin: &Kinematics,
+        loads: &crate::elements::Loads,
+        gravity: Vector2<f64>,
+        forces: &mut [f64],
+    ) {
+        let j = &kin.jacobian;
+        for (i, b) in self.bodies.iter().enumerate() {
+            let r = 3 * i;
+            let c = kin.bias[i];
+            let f = loads.force(i) + gravity * b.mass - Vector2::new(c.x, c.y) * b.mass;
+            let tau = loads.torque(i) - b.inertia * c.z;
+            for &k in &b.dofs {
+                forces[k] += j[(r, k)] * f.x + j[(r + 1, k)] * f.y + j[(r + 2, k)] * tau;
+            }
+        }
+    }
+
+    /// Fails when a free coordinate has no inertia at the initial configuration.
+    pub fn check_inertia(&self, kin: &Kinematics) -> Result<(), ModelError> {
+        let n = self.dof_count;
+        let mut m = DMatrix::zeros(n, n);
+        self.add_mass_matrix(kin, &mut m);
+        for (k, motion) in self.motions.iter().enumerate() {
+            if !matches!(motion, Motion::Free) {
+                m.row_mut(k).fill(0.0);
+                m.column_mut(k).fill(0.0);
+                m[(k, k)] = 1.0;
+            }
+        }
+        if nalgebra::Cholesky::new(m.clone()).is_some() {
+            return Ok(());
+        }
+        let k = (0..n).find(|&k| m[(k, k)] <= 0.0).unwrap_or(0);
+        let body = self.bodies.iter().find(|b| b.first_dof <= k && k < b.first_dof + b.joint.dofs());
+        Err(ModelError::invalid(
+            format!("{}.inertia", body.map(|b| b.name.as_str()).unwrap_or("?")),
+            0.0,
+            "such that every free joint coordinate has mass or inertia",
+        ))
+    }
+}

@@ -1,0 +1,45 @@
+//! Shared test models.
+#![allow(dead_code)]
+
+use gear_core::{GearContact, PairGeometry, WheelParameters};
+use gear_elasticity::Linear;
+use gear_forcing::NoError;
+use gear_friction::NoFriction;
+use planar_mech::{BodySpec, GearMesh, Joint, HOUSING};
+
+pub const MODULE: f64 = 2e-3;
+pub const FACE_WIDTH: f64 = 0.02;
+
+pub fn alpha() -> f64 {
+    20f64.to_radians()
+}
+
+pub fn pair(z_a: u32, z_b: u32, internal: bool) -> PairGeometry {
+    let a = WheelParameters::external(z_a, MODULE, alpha(), FACE_WIDTH).build("a").unwrap();
+    let b = if internal {
+        WheelParameters::internal(z_b, MODULE, alpha(), FACE_WIDTH)
+    } else {
+        WheelParameters::external(z_b, MODULE, alpha(), FACE_WIDTH)
+    }
+    .build("b")
+    .unwrap();
+    PairGeometry::new(a, b).unwrap()
+}
+
+/// A lossless contact with linear stiffness k (N/m) and damping d (N·s/m).
+pub fn contact(pair: PairGeometry, k: f64, d: f64) -> GearContact<NoFriction, Linear, NoError> {
+    let law = Linear::new(k / FACE_WIDTH, d / FACE_WIDTH).unwrap();
+    GearContact::new(pair, Box::new(NoFriction), Box::new(law), Box::new(NoError))
+}
+
+/// Wheel A on a bearing at the origin, wheel B on a bearing at (a, 0).
+pub fn spur_bodies(a: f64, j_a: f64, j_b: f64) -> [BodySpec; 2] {
+    [
+        BodySpec::new("a", 0.5, j_a, HOUSING, Joint::revolute(0.0, 0.0)),
+        BodySpec::new("b", 1.0, j_b, HOUSING, Joint::revolute(a, 0.0)),
+    ]
+}
+
+pub fn mesh(c: GearContact<NoFriction, Linear, NoError>) -> GearMesh<NoFriction, Linear, NoError> {
+    GearMesh::new("mesh", "a", "b", c)
+}
