@@ -91,6 +91,7 @@ where
     stiffness: Box<S>,
     forcing: Box<E>,
     assembly_offset: f64,
+    clearance: bool,
 }
 
 impl<F, S, E> GearContact<F, S, E>
@@ -108,20 +109,24 @@ where
             stiffness,
             forcing,
             assembly_offset: 0.0,
+            clearance: false,
         }
     }
 
     /// Sets the total backlash along the line of action (m, ≥ 0), split equally over the flanks.
     pub fn with_backlash(mut self, backlash: f64) -> Result<Self, GearError> {
         self.backlash = require_non_negative("backlash", backlash)?;
+        self.clearance = backlash > 0.0;
         Ok(self)
     }
 
-    /// Declares the configuration in which the mesh is assembled without deformation.
+    /// Declares the configuration in which the mesh is assembled without deformation. A mesh
+    /// assembled at a centre distance other than the nominal one has clearance (flank modes).
     pub fn assemble_at(&mut self, a: &WheelState, b: &WheelState) -> Result<(), GearError> {
         let d = (b.position - a.position).norm();
-        self.pair.at_centre_distance(d)?;
+        let g = self.pair.at_centre_distance(d)?;
         self.assembly_offset = MeshKinematics::raw_transmission(&self.pair, a, b);
+        self.clearance = self.backlash > 0.0 || g.geometric_clearance > 1e-9 * self.pair.base_pitch;
         Ok(())
     }
 
@@ -135,10 +140,11 @@ where
         self.backlash
     }
 
-    /// Whether the flanks can separate (backlash, or a centre distance opened past a₀), so
-    /// the contact has flank modes and events.
-    pub fn has_clearance(&self, geometric_clearance: f64) -> bool {
-        self.backlash > 0.0 || geometric_clearance > 1e-15
+    /// Whether the flanks can separate (backlash, or assembled at a centre distance opened
+    /// past a₀), so the contact has flank modes and events. Without clearance both flanks
+    /// stay in contact: the mesh acts as a spring-damper through zero.
+    pub fn has_clearance(&self) -> bool {
+        self.clearance
     }
 
     /// The flank mode implied by the current state (used after located events).
@@ -195,7 +201,7 @@ where
             base_pitch: self.pair.base_pitch,
             geometry: g,
         };
-        let normal_force = if self.has_clearance(g.geometric_clearance) {
+        let normal_force = if self.clearance {
             // Dead zone ±h in front of the law; damping never pulls (MSL ElastoBacklash).
             let sign = match mode {
                 FlankMode::Separated => 0.0,
@@ -258,5 +264,156 @@ where
             loss_power: friction_force * kin.sliding_speed,
             kinematics: kin,
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::laws::{ForcingValue, StiffnessParts};
+    use crate::wheel::WheelParameters;
+    use crate::{Compression, MeshState};
+    use approx::assert_relative_eq;
+    use serde::{Deserialize, Serialize};
+
+    #[derive(Debug, Clone, Serialize, Deserialize)]
+    struct Spring(f64);
+    #[typetag::serde(name = "test_spring")]
+    impl StiffnessLaw for Spring {
+        fn force(&self, c: &Compression) -> StiffnessParts {
+            StiffnessParts { elastic: self.0 * c.deformation, damping: 0.0 }
+        }
+    }
+    #[derive(Debug, Clone, Serialize, Deserialize)]
+    struct Mu(f64);
+    #[typetag::serde(name = "test_mu")]
+    impl FrictionLaw for Mu {
+        fn sliding_force(&self, m: &MeshState) -> f64 {
+            self.0 * m.normal_force
+        }
+    }
+    #[derive(Debug, Clone, Serialize, Deserialize)]
+    struct Wobble;
+    #[typetag::serde(name = "test_wobble")]
+    impl ForcingError for Wobble {
+        fn evaluate(&self, a: f64, _b: f64) -> ForcingValue {
+            ForcingValue { distance: 1e-5 * a.sin(), d_angle_a: 1e-5 * a.cos(), d_angle_b: 0.0 }
+        }
+    }
+
+    #[derive(Debug, Clone, Serialize, Deserialize)]
+    struct Perfect;
+    #[typetag::serde(name = "test_perfect")]
+    impl ForcingError for Perfect {
+        fn evaluate(&self, _a: f64, _b: f64) -> ForcingValue {
+            ForcingValue::default()
+        }
+    }
+
+    fn contact(internal: bool, mu: f64) -> GearContact<Mu, Spring, dyn ForcingError> {
+        contact_with(internal, mu, Box::new(Wobble))
+    }
+
+    fn contact_with(internal: bool, mu: f64, forcing: Box<dyn ForcingError>) -> GearContact<Mu, Spring, dyn ForcingError> {
+        let a = WheelParameters::external(18, 2e-3, 0.349, 0.02).build("a").unwrap();
+        let b = if internal { WheelParameters::internal(60, 2e-3, 0.349, 0.02) } else { WheelParameters::external(40, 2e-3, 0.349, 0.02) }
+            .build("b")
+            .unwrap();
+        GearContact::new(PairGeometry::new(a, b).unwrap(), Box::new(Mu(mu)), Box::new(Spring(1e8)), forcing)
+    }
+
+    fn wheel(x: f64, y: f64, angle: f64, w: f64, v: [f64; 2]) -> WheelState {
+        WheelState { position: Vector2::new(x, y), angle, velocity: Vector2::new(v[0], v[1]), angular_velocity: w }
+    }
+
+    /// Placement of B relative to A at distance `a`, centre-line angle `theta`.
+    fn placed(a: f64, theta: f64, phi_a: f64, phi_b: f64, internal: bool) -> (WheelState, WheelState) {
+        let (s, c) = theta.sin_cos();
+        let sign = if internal { -1.0 } else { 1.0 };
+        (wheel(0.3, -0.2, phi_a, 3.0, [0.1, 0.2]), wheel(0.3 + sign * a * c, -0.2 + sign * a * s, phi_b, -1.0, [0.4, -0.1]))
+    }
+
+    #[test]
+    fn forces_are_equal_opposite_and_conserve_angular_momentum() {
+        for internal in [false, true] {
+            let mut c = contact(internal, 0.05);
+            let a0 = c.pair().nominal_centre_distance;
+            let (ra, rb) = placed(a0, 0.0, 0.0, 0.0, internal);
+            c.assemble_at(&ra, &rb).unwrap();
+            let (wa, wb) = placed(a0, 2.5, 0.31, -0.12, internal);
+            let e = c.evaluate(&wa, &wb, FlankMode::Drive).unwrap();
+            assert!(e.normal_force.abs() > 0.0 && e.friction_force.abs() > 0.0);
+            assert_relative_eq!((e.wheel_a.force + e.wheel_b.force).norm(), 0.0, epsilon = 1e-9);
+            let cross = |p: Vector2<f64>, f: Vector2<f64>| p.x * f.y - p.y * f.x;
+            let moment = cross(wa.position, e.wheel_a.force) + e.wheel_a.torque + cross(wb.position, e.wheel_b.force) + e.wheel_b.torque;
+            assert!(moment.abs() < 1e-9 * e.normal_force.abs(), "internal {internal}: {moment}");
+        }
+    }
+
+    /// The elastic wrenches are the negative gradient of V = ½ k ξ² (forcing error included).
+    #[test]
+    fn torques_and_forces_derive_from_the_mesh_potential() {
+        for internal in [false, true] {
+            let mut c = contact(internal, 0.0);
+            let a0 = c.pair().nominal_centre_distance;
+            let (ra, rb) = placed(a0, 0.0, 0.0, 0.0, internal);
+            c.assemble_at(&ra, &rb).unwrap();
+            let (wa, wb) = placed(a0, 0.7, 0.02, 0.01, internal);
+            let energy = |a: &WheelState, b: &WheelState| {
+                let e = c.evaluate(a, b, FlankMode::Drive).unwrap();
+                0.5 * e.normal_force * e.normal_force / 1e8
+            };
+            let e = c.evaluate(&wa, &wb, FlankMode::Drive).unwrap();
+            let h = 1e-9;
+            let grad = |f: &dyn Fn(f64) -> f64| (f(h) - f(-h)) / (2.0 * h);
+            let d_phi_a = grad(&|d| energy(&WheelState { angle: wa.angle + d, ..wa }, &wb));
+            let d_phi_b = grad(&|d| energy(&wa, &WheelState { angle: wb.angle + d, ..wb }));
+            let d_xb = grad(&|d| energy(&wa, &WheelState { position: wb.position + Vector2::new(d, 0.0), ..wb }));
+            let d_yb = grad(&|d| energy(&wa, &WheelState { position: wb.position + Vector2::new(0.0, d), ..wb }));
+            let scale = e.normal_force.abs();
+            assert_relative_eq!(e.wheel_a.torque, -d_phi_a, epsilon = 1e-5 * scale);
+            assert_relative_eq!(e.wheel_b.torque, -d_phi_b, epsilon = 1e-5 * scale);
+            // Radial part: the potential of the backlash-free mesh ignores the clearance change.
+            let tangential = Vector2::new(-e.kinematics.centre_line.y, e.kinematics.centre_line.x);
+            assert_relative_eq!(e.wheel_b.force.dot(&tangential), -(Vector2::new(d_xb, d_yb)).dot(&tangential), epsilon = 1e-5 * scale);
+        }
+    }
+
+    /// With the centre distance set apart from the nominal one, the line of action makes the
+    /// working pressure angle α_w = acos((r_bB ± r_bA)/a) with the centre-line normal.
+    #[test]
+    fn line_of_action_follows_working_pressure_angle() {
+        for internal in [false, true] {
+            for stretch in [1.0, 1.004, 1.02] {
+                let mut c = contact_with(internal, 0.0, Box::new(Perfect));
+                let p = c.pair().clone();
+                let a = stretch * p.nominal_centre_distance;
+                let (ra, rb) = placed(p.nominal_centre_distance, 0.0, 0.0, 0.0, internal);
+                c.assemble_at(&ra, &rb).unwrap();
+                // Turn A well into B so the drive flank is loaded despite the opened gap.
+                let (wa, wb) = placed(a, 0.0, 0.05, 0.0, internal);
+                let e = c.evaluate(&wa, &wb, FlankMode::Drive).unwrap();
+                let k = if internal { -1.0 } else { 1.0 };
+                let expect = ((p.wheel_b.base_radius + k * p.wheel_a.base_radius) / a).acos();
+                let line = e.line_of_action();
+                let centre = e.kinematics.centre_line;
+                let normal = Vector2::new(-centre.y, centre.x);
+                let angle = (k * line.dot(&centre)).atan2(k * line.dot(&normal));
+                assert!((angle - expect).abs() < 1e-9, "internal {internal}, a/a0 {stretch}: {angle} vs {expect}");
+            }
+        }
+    }
+
+    #[test]
+    fn friction_dissipates() {
+        let mut c = contact(false, 0.08);
+        let a0 = c.pair().nominal_centre_distance;
+        let (ra, rb) = placed(a0, 0.0, 0.0, 0.0, false);
+        c.assemble_at(&ra, &rb).unwrap();
+        let (wa, wb) = placed(a0, 0.0, 1e-4, 0.0, false);
+        let e = c.evaluate(&wa, &wb, FlankMode::Drive).unwrap();
+        let friction_power = -e.friction_force * e.kinematics.geometry.friction_lever * (wa.angular_velocity - wb.angular_velocity);
+        assert!(friction_power < 0.0);
+        assert_relative_eq!(-friction_power, e.loss_power, max_relative = 1e-12);
     }
 }

@@ -85,12 +85,7 @@ where
         let (ra, rb) = (reference.frame(self.anchors[0]), reference.frame(self.anchors[1]));
         self.contact.assemble_at(&ra, &rb).map_err(|e| self.gear_error(e))?;
         let (a, b) = (initial.frame(self.anchors[0]), initial.frame(self.anchors[1]));
-        let geometry = self
-            .contact
-            .pair()
-            .at_centre_distance((b.position - a.position).norm())
-            .map_err(|e| self.gear_error(e))?;
-        self.clearance = self.contact.has_clearance(geometry.geometric_clearance);
+        self.clearance = self.contact.has_clearance();
         self.mode = self.contact.flank_mode(&a, &b).map_err(|e| self.gear_error(e))?;
         Ok(())
     }
