@@ -91,32 +91,40 @@ impl Run {
         }
     }
 
-    /// Writes the run as CSV: header `time [s]`, `name [unit]`, …; full precision.
-    pub fn write_csv(&self, path: &Path) -> std::io::Result<()> {
-        self.write_csv_channels(path, &self.channels.iter().map(|(n, _)| n.as_str()).collect::<Vec<_>>())
+    /// Adds a derived channel (same length as `time`).
+    pub fn add_channel(&mut self, name: &str, unit: &'static str, values: Vec<f64>) {
+        self.channels.push((name.to_string(), unit));
+        self.columns.push(values);
     }
 
-    /// Writes the named channels only, in the given order.
-    pub fn write_csv_channels(&self, path: &Path, names: &[&str]) -> std::io::Result<()> {
+    /// Writes the run as CSV: header `time [s]`, `name [unit]`, …; full precision.
+    pub fn write_csv(&self, path: &Path) -> std::io::Result<()> {
+        let all: Vec<(&str, &str)> = self.channels.iter().map(|(n, _)| (n.as_str(), n.as_str())).collect();
+        self.write_csv_channels(path, &all)
+    }
+
+    /// Writes the given channels only, in the given order, each as `(channel, column name)`
+    /// (e.g. to use a reference file's signal names).
+    pub fn write_csv_channels(&self, path: &Path, columns: &[(&str, &str)]) -> std::io::Result<()> {
         let mut cols = vec![];
-        for name in names {
+        for (name, header) in columns {
             let i = self.channels.iter().position(|(n, _)| n == name).ok_or_else(|| {
                 std::io::Error::new(std::io::ErrorKind::NotFound, format!("no channel `{name}`"))
             })?;
-            cols.push(i);
+            cols.push((i, *header));
         }
         if let Some(dir) = path.parent() {
             std::fs::create_dir_all(dir)?;
         }
         let mut w = std::io::BufWriter::new(std::fs::File::create(path)?);
         write!(w, "time [s]")?;
-        for &i in &cols {
-            write!(w, ",{} [{}]", self.channels[i].0, self.channels[i].1)?;
+        for &(i, header) in &cols {
+            write!(w, ",{header} [{}]", self.channels[i].1)?;
         }
         writeln!(w)?;
         for (row, t) in self.time.iter().enumerate() {
             write!(w, "{t}")?;
-            for &i in &cols {
+            for &(i, _) in &cols {
                 write!(w, ",{}", self.columns[i][row])?;
             }
             writeln!(w)?;

@@ -106,6 +106,7 @@ where
             ChannelSpec::new(format!("{n}.tau_a"), "N.m"),
             ChannelSpec::new(format!("{n}.tau_b"), "N.m"),
             ChannelSpec::new(format!("{n}.pressure_angle"), "rad"),
+            ChannelSpec::new(format!("{n}.centre_line_angle"), "rad"),
             ChannelSpec::new(format!("{n}.loss_power"), "W"),
         ];
         if self.clearance {
@@ -123,9 +124,10 @@ where
                 e.wheel_a.torque,
                 e.wheel_b.torque,
                 e.kinematics.geometry.pressure_angle,
+                e.kinematics.centre_line_angle,
                 e.loss_power,
             ]),
-            Err(_) => out.extend([f64::NAN; 7]),
+            Err(_) => out.extend([f64::NAN; 8]),
         }
         if self.clearance {
             out.push(self.mode.as_number());
