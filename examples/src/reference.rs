@@ -25,7 +25,9 @@ impl Trajectories {
     pub fn read(path: &Path) -> Result<Self, String> {
         let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
         let mut lines = text.lines();
-        let header = lines.next().ok_or_else(|| format!("{}: empty", path.display()))?;
+        let header = lines
+            .next()
+            .ok_or_else(|| format!("{}: empty", path.display()))?;
         let names: Vec<String> = header
             .split(',')
             .map(|h| {
@@ -39,7 +41,11 @@ impl Trajectories {
                 continue;
             }
             for (c, v) in columns.iter_mut().zip(line.split(',')) {
-                c.push(v.trim().parse::<f64>().map_err(|e| format!("{}:{}: {e}", path.display(), n + 2))?);
+                c.push(
+                    v.trim()
+                        .parse::<f64>()
+                        .map_err(|e| format!("{}:{}: {e}", path.display(), n + 2))?,
+                );
             }
         }
         Ok(Self { names, columns })
@@ -47,7 +53,10 @@ impl Trajectories {
 
     /// The samples of signal `name`.
     pub fn signal(&self, name: &str) -> Option<&[f64]> {
-        self.names.iter().position(|n| n == name).map(|i| self.columns[i].as_slice())
+        self.names
+            .iter()
+            .position(|n| n == name)
+            .map(|i| self.columns[i].as_slice())
     }
 
     /// The time column.
@@ -77,12 +86,19 @@ fn range_on(t: &[f64], y: &[f64], a: f64, b: f64) -> (f64, f64) {
         } else if i >= t.len() {
             y[y.len() - 1]
         } else {
-            let w = if t[i] == t[i - 1] { 0.0 } else { (x - t[i - 1]) / (t[i] - t[i - 1]) };
+            let w = if t[i] == t[i - 1] {
+                0.0
+            } else {
+                (x - t[i - 1]) / (t[i] - t[i - 1])
+            };
             y[i - 1] + w * (y[i] - y[i - 1])
         }
     };
     let (mut lo, mut hi) = (at(a).min(at(b)), at(a).max(at(b)));
-    let (i0, i1) = (t.partition_point(|&s| s < a), t.partition_point(|&s| s <= b));
+    let (i0, i1) = (
+        t.partition_point(|&s| s < a),
+        t.partition_point(|&s| s <= b),
+    );
     for &v in &y[i0..i1] {
         lo = lo.min(v);
         hi = hi.max(v);
@@ -92,12 +108,23 @@ fn range_on(t: &[f64], y: &[f64], a: f64, b: f64) -> (f64, f64) {
 
 /// MSL CSV-compare style tube: every reference sample (t, y) must be reached by our signal
 /// within ±tol·(t_end − t_0) in time and ±tol·range(y) in value (as `shared/tools/refcompare.py`).
-pub fn tube_compare(reference: &Trajectories, ours: &Trajectories, signal: &str, ours_name: &str, tol: f64) -> Result<TubeResult, String> {
-    let y = reference.signal(signal).ok_or_else(|| format!("reference has no `{signal}`"))?;
-    let o = ours.signal(ours_name).ok_or_else(|| format!("result has no `{ours_name}`"))?;
+pub fn tube_compare(
+    reference: &Trajectories,
+    ours: &Trajectories,
+    signal: &str,
+    ours_name: &str,
+    tol: f64,
+) -> Result<TubeResult, String> {
+    let y = reference
+        .signal(signal)
+        .ok_or_else(|| format!("reference has no `{signal}`"))?;
+    let o = ours
+        .signal(ours_name)
+        .ok_or_else(|| format!("result has no `{ours_name}`"))?;
     let (tr, to) = (reference.time(), ours.time());
     let dt = tol * (tr[tr.len() - 1] - tr[0]);
-    let range = y.iter().cloned().fold(f64::NEG_INFINITY, f64::max) - y.iter().cloned().fold(f64::INFINITY, f64::min);
+    let range = y.iter().cloned().fold(f64::NEG_INFINITY, f64::max)
+        - y.iter().cloned().fold(f64::INFINITY, f64::min);
     let dy = tol * range.max(1e-12);
     let (mut outside, mut worst) = (0, 0.0f64);
     for (&t, &v) in tr.iter().zip(y) {
@@ -108,5 +135,10 @@ pub fn tube_compare(reference: &Trajectories, ours: &Trajectories, signal: &str,
             worst = worst.max(excess / range.max(1e-12));
         }
     }
-    Ok(TubeResult { signal: signal.to_string(), outside, samples: y.len(), worst })
+    Ok(TubeResult {
+        signal: signal.to_string(),
+        outside,
+        samples: y.len(),
+        worst,
+    })
 }

@@ -6,7 +6,10 @@ use examples::models::{epicyclic, spur_gear};
 use examples::reference::{reference_dir, tube_compare, Trajectories};
 
 fn args(name: &str, quick: bool) -> ExampleArgs {
-    ExampleArgs { out: std::env::temp_dir().join(format!("gear-examples-{name}-{}", std::process::id())), quick }
+    ExampleArgs {
+        out: std::env::temp_dir().join(format!("gear-examples-{name}-{}", std::process::id())),
+        quick,
+    }
 }
 
 #[test]
@@ -34,14 +37,28 @@ fn epicyclic_steady_state_obeys_willis_and_lossless_torques() {
     let ratio = f64::from(z_r) / f64::from(z_s);
     let w = |n: &str| run.last(n).unwrap();
     let (w_s, w_c, w_r) = (w("sun.w"), w("carrier.w"), w("ring.w"));
-    assert_relative_eq!((1.0 + ratio) * w_c, w_s + ratio * w_r, epsilon = 1e-6 * w_s.abs());
+    assert_relative_eq!(
+        (1.0 + ratio) * w_c,
+        w_s + ratio * w_r,
+        epsilon = 1e-6 * w_s.abs()
+    );
     let (t_s, t_r, t_c) = (w("sun.tau"), w("ring.tau"), w("carrier.tau"));
     assert_relative_eq!(t_r, ratio * t_s, max_relative = 1e-4);
     assert_relative_eq!(t_c, -(1.0 + ratio) * t_s, max_relative = 1e-4);
     assert_relative_eq!(t_c, epicyclic::LOAD, max_relative = 1e-4);
     // The planet bearing carries the two mesh forces and the centripetal force.
     let csv = Trajectories::read(&a.out.join("epicyclic.csv")).unwrap();
-    for name in ["sun.w", "planet.w", "carrier.w", "ring.w", "sun.tau", "ring.tau", "carrier.tau", "planet.bearing.fx", "planet.bearing.fy"] {
+    for name in [
+        "sun.w",
+        "planet.w",
+        "carrier.w",
+        "ring.w",
+        "sun.tau",
+        "ring.tau",
+        "carrier.tau",
+        "planet.bearing.fx",
+        "planet.bearing.fy",
+    ] {
         assert!(csv.signal(name).is_some(), "missing {name}");
     }
 }

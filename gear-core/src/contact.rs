@@ -171,7 +171,11 @@ where
         0.5 * self.backlash + kin.geometry.geometric_clearance
     }
 
-    fn kinematics(&self, a: &WheelState, b: &WheelState) -> Result<(MeshKinematics, f64), GearError> {
+    fn kinematics(
+        &self,
+        a: &WheelState,
+        b: &WheelState,
+    ) -> Result<(MeshKinematics, f64), GearError> {
         let kin = MeshKinematics::new(&self.pair, a, b, self.assembly_offset)?;
         let f = self.forcing.evaluate(kin.angle_a, kin.angle_b);
         Ok((kin, f.distance))
@@ -195,7 +199,11 @@ where
         let compression = |deformation: f64, rate: f64| Compression {
             deformation,
             rate,
-            face_width: self.pair.wheel_a.face_width().min(self.pair.wheel_b.face_width()),
+            face_width: self
+                .pair
+                .wheel_a
+                .face_width()
+                .min(self.pair.wheel_b.face_width()),
             angle_a: kin.angle_a,
             angle_b: kin.angle_b,
             base_pitch: self.pair.base_pitch,
@@ -230,7 +238,11 @@ where
             sliding_speed: kin.sliding_speed,
             sum_velocity: kin.sum_velocity,
             power_from_a: normal_force * r_a * kin.rate_a,
-            face_width: self.pair.wheel_a.face_width().min(self.pair.wheel_b.face_width()),
+            face_width: self
+                .pair
+                .wheel_a
+                .face_width()
+                .min(self.pair.wheel_b.face_width()),
             ratio: self.pair.ratio(),
             geometry: g,
         };
@@ -281,7 +293,10 @@ mod tests {
     #[typetag::serde(name = "test_spring")]
     impl StiffnessLaw for Spring {
         fn force(&self, c: &Compression) -> StiffnessParts {
-            StiffnessParts { elastic: self.0 * c.deformation, damping: 0.0 }
+            StiffnessParts {
+                elastic: self.0 * c.deformation,
+                damping: 0.0,
+            }
         }
     }
     #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -297,7 +312,11 @@ mod tests {
     #[typetag::serde(name = "test_wobble")]
     impl ForcingError for Wobble {
         fn evaluate(&self, a: f64, _b: f64) -> ForcingValue {
-            ForcingValue { distance: 1e-5 * a.sin(), d_angle_a: 1e-5 * a.cos(), d_angle_b: 0.0 }
+            ForcingValue {
+                distance: 1e-5 * a.sin(),
+                d_angle_a: 1e-5 * a.cos(),
+                d_angle_b: 0.0,
+            }
         }
     }
 
@@ -314,23 +333,58 @@ mod tests {
         contact_with(internal, mu, Box::new(Wobble))
     }
 
-    fn contact_with(internal: bool, mu: f64, forcing: Box<dyn ForcingError>) -> GearContact<Mu, Spring, dyn ForcingError> {
-        let a = WheelParameters::external(18, 2e-3, 0.349, 0.02).build("a").unwrap();
-        let b = if internal { WheelParameters::internal(60, 2e-3, 0.349, 0.02) } else { WheelParameters::external(40, 2e-3, 0.349, 0.02) }
-            .build("b")
+    fn contact_with(
+        internal: bool,
+        mu: f64,
+        forcing: Box<dyn ForcingError>,
+    ) -> GearContact<Mu, Spring, dyn ForcingError> {
+        let a = WheelParameters::external(18, 2e-3, 0.349, 0.02)
+            .build("a")
             .unwrap();
-        GearContact::new(PairGeometry::new(a, b).unwrap(), Box::new(Mu(mu)), Box::new(Spring(1e8)), forcing)
+        let b = if internal {
+            WheelParameters::internal(60, 2e-3, 0.349, 0.02)
+        } else {
+            WheelParameters::external(40, 2e-3, 0.349, 0.02)
+        }
+        .build("b")
+        .unwrap();
+        GearContact::new(
+            PairGeometry::new(a, b).unwrap(),
+            Box::new(Mu(mu)),
+            Box::new(Spring(1e8)),
+            forcing,
+        )
     }
 
     fn wheel(x: f64, y: f64, angle: f64, w: f64, v: [f64; 2]) -> WheelState {
-        WheelState { position: Vector2::new(x, y), angle, velocity: Vector2::new(v[0], v[1]), angular_velocity: w }
+        WheelState {
+            position: Vector2::new(x, y),
+            angle,
+            velocity: Vector2::new(v[0], v[1]),
+            angular_velocity: w,
+        }
     }
 
     /// Placement of B relative to A at distance `a`, centre-line angle `theta`.
-    fn placed(a: f64, theta: f64, phi_a: f64, phi_b: f64, internal: bool) -> (WheelState, WheelState) {
+    fn placed(
+        a: f64,
+        theta: f64,
+        phi_a: f64,
+        phi_b: f64,
+        internal: bool,
+    ) -> (WheelState, WheelState) {
         let (s, c) = theta.sin_cos();
         let sign = if internal { -1.0 } else { 1.0 };
-        (wheel(0.3, -0.2, phi_a, 3.0, [0.1, 0.2]), wheel(0.3 + sign * a * c, -0.2 + sign * a * s, phi_b, -1.0, [0.4, -0.1]))
+        (
+            wheel(0.3, -0.2, phi_a, 3.0, [0.1, 0.2]),
+            wheel(
+                0.3 + sign * a * c,
+                -0.2 + sign * a * s,
+                phi_b,
+                -1.0,
+                [0.4, -0.1],
+            ),
+        )
     }
 
     #[test]
@@ -343,10 +397,20 @@ mod tests {
             let (wa, wb) = placed(a0, 2.5, 0.31, -0.12, internal);
             let e = c.evaluate(&wa, &wb, FlankMode::Drive).unwrap();
             assert!(e.normal_force.abs() > 0.0 && e.friction_force.abs() > 0.0);
-            assert_relative_eq!((e.wheel_a.force + e.wheel_b.force).norm(), 0.0, epsilon = 1e-9);
+            assert_relative_eq!(
+                (e.wheel_a.force + e.wheel_b.force).norm(),
+                0.0,
+                epsilon = 1e-9
+            );
             let cross = |p: Vector2<f64>, f: Vector2<f64>| p.x * f.y - p.y * f.x;
-            let moment = cross(wa.position, e.wheel_a.force) + e.wheel_a.torque + cross(wb.position, e.wheel_b.force) + e.wheel_b.torque;
-            assert!(moment.abs() < 1e-9 * e.normal_force.abs(), "internal {internal}: {moment}");
+            let moment = cross(wa.position, e.wheel_a.force)
+                + e.wheel_a.torque
+                + cross(wb.position, e.wheel_b.force)
+                + e.wheel_b.torque;
+            assert!(
+                moment.abs() < 1e-9 * e.normal_force.abs(),
+                "internal {internal}: {moment}"
+            );
         }
     }
 
@@ -366,16 +430,52 @@ mod tests {
             let e = c.evaluate(&wa, &wb, FlankMode::Drive).unwrap();
             let h = 1e-9;
             let grad = |f: &dyn Fn(f64) -> f64| (f(h) - f(-h)) / (2.0 * h);
-            let d_phi_a = grad(&|d| energy(&WheelState { angle: wa.angle + d, ..wa }, &wb));
-            let d_phi_b = grad(&|d| energy(&wa, &WheelState { angle: wb.angle + d, ..wb }));
-            let d_xb = grad(&|d| energy(&wa, &WheelState { position: wb.position + Vector2::new(d, 0.0), ..wb }));
-            let d_yb = grad(&|d| energy(&wa, &WheelState { position: wb.position + Vector2::new(0.0, d), ..wb }));
+            let d_phi_a = grad(&|d| {
+                energy(
+                    &WheelState {
+                        angle: wa.angle + d,
+                        ..wa
+                    },
+                    &wb,
+                )
+            });
+            let d_phi_b = grad(&|d| {
+                energy(
+                    &wa,
+                    &WheelState {
+                        angle: wb.angle + d,
+                        ..wb
+                    },
+                )
+            });
+            let d_xb = grad(&|d| {
+                energy(
+                    &wa,
+                    &WheelState {
+                        position: wb.position + Vector2::new(d, 0.0),
+                        ..wb
+                    },
+                )
+            });
+            let d_yb = grad(&|d| {
+                energy(
+                    &wa,
+                    &WheelState {
+                        position: wb.position + Vector2::new(0.0, d),
+                        ..wb
+                    },
+                )
+            });
             let scale = e.normal_force.abs();
             assert_relative_eq!(e.wheel_a.torque, -d_phi_a, epsilon = 1e-5 * scale);
             assert_relative_eq!(e.wheel_b.torque, -d_phi_b, epsilon = 1e-5 * scale);
             // Radial part: the potential of the backlash-free mesh ignores the clearance change.
             let tangential = Vector2::new(-e.kinematics.centre_line.y, e.kinematics.centre_line.x);
-            assert_relative_eq!(e.wheel_b.force.dot(&tangential), -(Vector2::new(d_xb, d_yb)).dot(&tangential), epsilon = 1e-5 * scale);
+            assert_relative_eq!(
+                e.wheel_b.force.dot(&tangential),
+                -(Vector2::new(d_xb, d_yb)).dot(&tangential),
+                epsilon = 1e-5 * scale
+            );
         }
     }
 
@@ -399,7 +499,10 @@ mod tests {
                 let centre = e.kinematics.centre_line;
                 let normal = Vector2::new(-centre.y, centre.x);
                 let angle = (k * line.dot(&centre)).atan2(k * line.dot(&normal));
-                assert!((angle - expect).abs() < 1e-9, "internal {internal}, a/a0 {stretch}: {angle} vs {expect}");
+                assert!(
+                    (angle - expect).abs() < 1e-9,
+                    "internal {internal}, a/a0 {stretch}: {angle} vs {expect}"
+                );
             }
         }
     }
@@ -412,7 +515,9 @@ mod tests {
         c.assemble_at(&ra, &rb).unwrap();
         let (wa, wb) = placed(a0, 0.0, 1e-4, 0.0, false);
         let e = c.evaluate(&wa, &wb, FlankMode::Drive).unwrap();
-        let friction_power = -e.friction_force * e.kinematics.geometry.friction_lever * (wa.angular_velocity - wb.angular_velocity);
+        let friction_power = -e.friction_force
+            * e.kinematics.geometry.friction_lever
+            * (wa.angular_velocity - wb.angular_velocity);
         assert!(friction_power < 0.0);
         assert_relative_eq!(-friction_power, e.loss_power, max_relative = 1e-12);
     }

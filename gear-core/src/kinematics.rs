@@ -81,7 +81,10 @@ impl MeshKinematics {
         let k = pair.kind.sign();
         let (r_a, r_b) = (pair.wheel_a.base_radius, pair.wheel_b.base_radius);
         let (angle_a, angle_b) = (a.angle - theta, b.angle - theta);
-        let (rate_a, rate_b) = (a.angular_velocity - theta_rate, b.angular_velocity - theta_rate);
+        let (rate_a, rate_b) = (
+            a.angular_velocity - theta_rate,
+            b.angular_velocity - theta_rate,
+        );
         let raw = r_a * angle_a + k * r_b * angle_b - assembly_offset;
         let p_b = pair.base_pitch;
         let transmission = raw - p_b * (raw / p_b).round();
@@ -112,13 +115,21 @@ mod tests {
     use approx::assert_relative_eq;
 
     fn pair() -> PairGeometry {
-        let a = WheelParameters::external(20, 2e-3, 0.349, 0.02).build("a").unwrap();
-        let b = WheelParameters::external(40, 2e-3, 0.349, 0.02).build("b").unwrap();
+        let a = WheelParameters::external(20, 2e-3, 0.349, 0.02)
+            .build("a")
+            .unwrap();
+        let b = WheelParameters::external(40, 2e-3, 0.349, 0.02)
+            .build("b")
+            .unwrap();
         PairGeometry::new(a, b).unwrap()
     }
 
     fn state(x: f64, y: f64, angle: f64) -> WheelState {
-        WheelState { position: Vector2::new(x, y), angle, ..Default::default() }
+        WheelState {
+            position: Vector2::new(x, y),
+            angle,
+            ..Default::default()
+        }
     }
 
     #[test]
@@ -132,7 +143,11 @@ mod tests {
         for rot in [0.5, 3.1, 3.2, -3.2, 10.0] {
             let b = state(a * f64::cos(rot), a * f64::sin(rot), rot);
             let k = MeshKinematics::new(&p, &state(0.0, 0.0, rot), &b, off).unwrap();
-            assert!(k.transmission.abs() < 1e-14, "rot {rot}: {}", k.transmission);
+            assert!(
+                k.transmission.abs() < 1e-14,
+                "rot {rot}: {}",
+                k.transmission
+            );
         }
     }
 
@@ -152,6 +167,10 @@ mod tests {
         let k = MeshKinematics::new(&p, &wa, &wb, off).unwrap();
         assert!(k.transmission_rate.abs() < 1e-14);
         assert_relative_eq!(k.pitch_line_speed, 10.0 * 0.020, epsilon = 1e-14);
-        assert_relative_eq!(k.sliding_speed, 15.0 * k.geometry.friction_lever, epsilon = 1e-14);
+        assert_relative_eq!(
+            k.sliding_speed,
+            15.0 * k.geometry.friction_lever,
+            epsilon = 1e-14
+        );
     }
 }

@@ -110,7 +110,7 @@ impl PairGeometry {
         let z_sum = wheel_a.teeth() + k * wheel_b.teeth();
         let x_sum = pa.profile_shift + k * pb.profile_shift;
         let inv_w0 = involute(alpha) + 2.0 * alpha.tan() * x_sum / z_sum;
-        if !(inv_w0 > 0.0) {
+        if inv_w0.is_nan() || inv_w0 <= 0.0 {
             return Err(GearError::InvalidParameter {
                 field: "profile_shift".into(),
                 value: x_sum,
@@ -138,7 +138,7 @@ impl PairGeometry {
 
     /// Working geometry at centre distance `a` (m). Fails when a ≤ r_bB ± r_bA.
     pub fn at_centre_distance(&self, a: f64) -> Result<MeshGeometry, GearError> {
-        if !(a > self.base_radius_sum) || !a.is_finite() {
+        if !a.is_finite() || a <= self.base_radius_sum {
             return Err(GearError::CentreDistance {
                 distance: a,
                 limit: self.base_radius_sum,
@@ -151,8 +151,12 @@ impl PairGeometry {
         let (ra, rb) = (&self.wheel_a, &self.wheel_b);
         let p_b = self.base_pitch;
         // Lengths of approach/recess on the line of action over p_b (physics.md §2.5).
-        let tip_a = (ra.tip_radius.powi(2) - ra.base_radius.powi(2)).max(0.0).sqrt();
-        let tip_b = (rb.tip_radius.powi(2) - rb.base_radius.powi(2)).max(0.0).sqrt();
+        let tip_a = (ra.tip_radius.powi(2) - ra.base_radius.powi(2))
+            .max(0.0)
+            .sqrt();
+        let tip_b = (rb.tip_radius.powi(2) - rb.base_radius.powi(2))
+            .max(0.0)
+            .sqrt();
         let eps_a = (tip_a - ra.base_radius * tan_w) / p_b;
         let eps_b = k * (tip_b - rb.base_radius * tan_w) / p_b;
         let eps_alpha = eps_a + eps_b;
@@ -225,8 +229,12 @@ mod tests {
 
     /// physics.md §2.6 worked example: z 20/40, m 2 mm, 20°, b 20 mm.
     fn worked_pair() -> PairGeometry {
-        let a = WheelParameters::external(20, 2e-3, deg(20.0), 0.02).build("a").unwrap();
-        let b = WheelParameters::external(40, 2e-3, deg(20.0), 0.02).build("b").unwrap();
+        let a = WheelParameters::external(20, 2e-3, deg(20.0), 0.02)
+            .build("a")
+            .unwrap();
+        let b = WheelParameters::external(40, 2e-3, deg(20.0), 0.02)
+            .build("b")
+            .unwrap();
         PairGeometry::new(a, b).unwrap()
     }
 
@@ -276,9 +284,15 @@ mod tests {
 
     #[test]
     fn internal_pair_has_lower_loss_factor() {
-        let planet = WheelParameters::external(18, 2e-3, deg(20.0), 0.02).build("p").unwrap();
-        let ring = WheelParameters::internal(60, 2e-3, deg(20.0), 0.02).build("r").unwrap();
-        let sun = WheelParameters::external(24, 2e-3, deg(20.0), 0.02).build("s").unwrap();
+        let planet = WheelParameters::external(18, 2e-3, deg(20.0), 0.02)
+            .build("p")
+            .unwrap();
+        let ring = WheelParameters::internal(60, 2e-3, deg(20.0), 0.02)
+            .build("r")
+            .unwrap();
+        let sun = WheelParameters::external(24, 2e-3, deg(20.0), 0.02)
+            .build("s")
+            .unwrap();
         let internal = PairGeometry::new(planet.clone(), ring).unwrap();
         assert_relative_eq!(internal.nominal_centre_distance, 0.042, epsilon = 1e-14);
         let gi = internal.at_centre_distance(0.042).unwrap();
@@ -302,10 +316,16 @@ mod tests {
 
     #[test]
     fn incompatible_wheels() {
-        let a = WheelParameters::external(20, 2e-3, deg(20.0), 0.02).build("a").unwrap();
-        let b = WheelParameters::external(40, 3e-3, deg(20.0), 0.02).build("b").unwrap();
+        let a = WheelParameters::external(20, 2e-3, deg(20.0), 0.02)
+            .build("a")
+            .unwrap();
+        let b = WheelParameters::external(40, 3e-3, deg(20.0), 0.02)
+            .build("b")
+            .unwrap();
         assert!(PairGeometry::new(a.clone(), b).is_err());
-        let r = WheelParameters::internal(60, 2e-3, deg(20.0), 0.02).build("r").unwrap();
+        let r = WheelParameters::internal(60, 2e-3, deg(20.0), 0.02)
+            .build("r")
+            .unwrap();
         assert!(PairGeometry::new(r, a).is_err());
     }
 

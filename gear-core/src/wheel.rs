@@ -108,7 +108,7 @@ impl WheelParameters {
                 reference_radius + module * (hf - x),
             ),
         };
-        if !(root_radius > 0.0) {
+        if root_radius.is_nan() || root_radius <= 0.0 {
             return Err(GearError::InvalidParameter {
                 field: field("teeth"),
                 value: z,
@@ -178,10 +178,18 @@ mod tests {
             .build("w")
             .unwrap();
         assert_relative_eq!(w.reference_radius, 0.020, epsilon = 1e-15);
-        assert_relative_eq!(w.base_radius, 0.020 * 20f64.to_radians().cos(), epsilon = 1e-15);
+        assert_relative_eq!(
+            w.base_radius,
+            0.020 * 20f64.to_radians().cos(),
+            epsilon = 1e-15
+        );
         assert_relative_eq!(w.tip_radius, 0.022, epsilon = 1e-15);
         assert_relative_eq!(w.root_radius, 0.0175, epsilon = 1e-15);
-        assert_relative_eq!(w.base_pitch, 2.0 * std::f64::consts::PI * w.base_radius / 20.0, epsilon = 1e-15);
+        assert_relative_eq!(
+            w.base_pitch,
+            2.0 * std::f64::consts::PI * w.base_radius / 20.0,
+            epsilon = 1e-15
+        );
     }
 
     #[test]
@@ -196,17 +204,53 @@ mod tests {
     #[test]
     fn bad_inputs_name_field_and_value() {
         let good = WheelParameters::external(20, 2e-3, 0.35, 0.02);
-        let e = WheelParameters { teeth: 0, ..good.clone() }.build("sun").unwrap_err();
+        let e = WheelParameters {
+            teeth: 0,
+            ..good.clone()
+        }
+        .build("sun")
+        .unwrap_err();
         assert!(e.to_string().contains("sun.teeth"), "{e}");
-        let e = WheelParameters { module: -1.0, ..good.clone() }.build("sun").unwrap_err();
-        assert!(e.to_string().contains("sun.module") && e.to_string().contains("-1"), "{e}");
-        let e = WheelParameters { module: 0.0, ..good.clone() }.build("sun").unwrap_err();
+        let e = WheelParameters {
+            module: -1.0,
+            ..good.clone()
+        }
+        .build("sun")
+        .unwrap_err();
+        assert!(
+            e.to_string().contains("sun.module") && e.to_string().contains("-1"),
+            "{e}"
+        );
+        let e = WheelParameters {
+            module: 0.0,
+            ..good.clone()
+        }
+        .build("sun")
+        .unwrap_err();
         assert!(e.to_string().contains("sun.module"), "{e}");
-        let e = WheelParameters { face_width: 0.0, ..good.clone() }.build("sun").unwrap_err();
+        let e = WheelParameters {
+            face_width: 0.0,
+            ..good.clone()
+        }
+        .build("sun")
+        .unwrap_err();
         assert!(e.to_string().contains("sun.face_width"), "{e}");
-        let e = WheelParameters { pressure_angle: f64::NAN, ..good.clone() }.build("sun").unwrap_err();
-        assert!(e.to_string().contains("sun.pressure_angle") && e.to_string().contains("NaN"), "{e}");
-        let e = WheelParameters { profile_shift: f64::NAN, ..good }.build("sun").unwrap_err();
+        let e = WheelParameters {
+            pressure_angle: f64::NAN,
+            ..good.clone()
+        }
+        .build("sun")
+        .unwrap_err();
+        assert!(
+            e.to_string().contains("sun.pressure_angle") && e.to_string().contains("NaN"),
+            "{e}"
+        );
+        let e = WheelParameters {
+            profile_shift: f64::NAN,
+            ..good
+        }
+        .build("sun")
+        .unwrap_err();
         assert!(e.to_string().contains("sun.profile_shift"), "{e}");
     }
 }

@@ -62,7 +62,9 @@ pub struct ElementError {
 
 impl From<GearError> for ElementError {
     fn from(e: GearError) -> Self {
-        ElementError { cause: e.to_string() }
+        ElementError {
+            cause: e.to_string(),
+        }
     }
 }
 

@@ -63,4 +63,5 @@ pub use model::{Model, ModelBuilder};
 pub use run::{Event, Run, Statistics};
 pub use signal::Signal;
 pub use simulation::{simulate, Method, SimulationOptions};
+pub use system::Dynamics;
 pub use tree::{Anchor, BodyTable, FrameState, Kinematics};

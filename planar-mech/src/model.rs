@@ -83,8 +83,14 @@ impl ModelBuilder {
         let mut initial = tree.kinematics();
         tree.forward(&initial_q, &initial_u, &mut initial);
         let (r, i) = (
-            ElementContext { time: 0.0, kinematics: &reference },
-            ElementContext { time: 0.0, kinematics: &initial },
+            ElementContext {
+                time: 0.0,
+                kinematics: &reference,
+            },
+            ElementContext {
+                time: 0.0,
+                kinematics: &initial,
+            },
         );
         for e in elements.iter_mut() {
             e.prepare(&r, &i)?;

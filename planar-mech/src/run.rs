@@ -75,7 +75,10 @@ pub struct Run {
 impl Run {
     /// The samples of channel `name`, if recorded.
     pub fn channel(&self, name: &str) -> Option<&[f64]> {
-        self.channels.iter().position(|(n, _)| n == name).map(|i| self.columns[i].as_slice())
+        self.channels
+            .iter()
+            .position(|(n, _)| n == name)
+            .map(|i| self.columns[i].as_slice())
     }
 
     /// Value of channel `name` at the last row.
@@ -99,7 +102,11 @@ impl Run {
 
     /// Writes the run as CSV: header `time [s]`, `name [unit]`, …; full precision.
     pub fn write_csv(&self, path: &Path) -> std::io::Result<()> {
-        let all: Vec<(&str, &str)> = self.channels.iter().map(|(n, _)| (n.as_str(), n.as_str())).collect();
+        let all: Vec<(&str, &str)> = self
+            .channels
+            .iter()
+            .map(|(n, _)| (n.as_str(), n.as_str()))
+            .collect();
         self.write_csv_channels(path, &all)
     }
 
@@ -108,9 +115,16 @@ impl Run {
     pub fn write_csv_channels(&self, path: &Path, columns: &[(&str, &str)]) -> std::io::Result<()> {
         let mut cols = vec![];
         for (name, header) in columns {
-            let i = self.channels.iter().position(|(n, _)| n == name).ok_or_else(|| {
-                std::io::Error::new(std::io::ErrorKind::NotFound, format!("no channel `{name}`"))
-            })?;
+            let i = self
+                .channels
+                .iter()
+                .position(|(n, _)| n == name)
+                .ok_or_else(|| {
+                    std::io::Error::new(
+                        std::io::ErrorKind::NotFound,
+                        format!("no channel `{name}`"),
+                    )
+                })?;
             cols.push((i, *header));
         }
         if let Some(dir) = path.parent() {

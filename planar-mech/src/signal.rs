@@ -81,22 +81,41 @@ impl Signal {
         };
         match self {
             Signal::Constant { value } => finite("value", *value),
-            Signal::Step { height, offset, start_time } => {
+            Signal::Step {
+                height,
+                offset,
+                start_time,
+            } => {
                 finite("height", *height)?;
                 finite("offset", *offset)?;
                 finite("start_time", *start_time)
             }
-            Signal::Ramp { height, duration, offset, start_time } => {
+            Signal::Ramp {
+                height,
+                duration,
+                offset,
+                start_time,
+            } => {
                 finite("height", *height)?;
                 finite("offset", *offset)?;
                 finite("start_time", *start_time)?;
                 if duration.is_finite() && *duration > 0.0 {
                     Ok(())
                 } else {
-                    Err(ModelError::invalid(format!("{field}.duration"), *duration, "finite and > 0"))
+                    Err(ModelError::invalid(
+                        format!("{field}.duration"),
+                        *duration,
+                        "finite and > 0",
+                    ))
                 }
             }
-            Signal::Sine { amplitude, frequency, phase, offset, start_time } => {
+            Signal::Sine {
+                amplitude,
+                frequency,
+                phase,
+                offset,
+                start_time,
+            } => {
                 finite("amplitude", *amplitude)?;
                 finite("frequency", *frequency)?;
                 finite("phase", *phase)?;
@@ -131,13 +150,24 @@ impl Signal {
     pub fn value(&self, t: f64) -> f64 {
         match self {
             Signal::Constant { value } => *value,
-            Signal::Step { height, offset, start_time } => {
-                offset + if t < *start_time { 0.0 } else { *height }
-            }
-            Signal::Ramp { height, duration, offset, start_time } => {
-                offset + height * ((t - start_time) / duration).clamp(0.0, 1.0)
-            }
-            Signal::Sine { amplitude, frequency, phase, offset, start_time } => {
+            Signal::Step {
+                height,
+                offset,
+                start_time,
+            } => offset + if t < *start_time { 0.0 } else { *height },
+            Signal::Ramp {
+                height,
+                duration,
+                offset,
+                start_time,
+            } => offset + height * ((t - start_time) / duration).clamp(0.0, 1.0),
+            Signal::Sine {
+                amplitude,
+                frequency,
+                phase,
+                offset,
+                start_time,
+            } => {
                 if t < *start_time {
                     *offset
                 } else {
@@ -166,14 +196,25 @@ impl Signal {
     pub fn derivative(&self, t: f64) -> f64 {
         match self {
             Signal::Constant { .. } | Signal::Step { .. } => 0.0,
-            Signal::Ramp { height, duration, start_time, .. } => {
+            Signal::Ramp {
+                height,
+                duration,
+                start_time,
+                ..
+            } => {
                 if t >= *start_time && t < start_time + duration {
                     height / duration
                 } else {
                     0.0
                 }
             }
-            Signal::Sine { amplitude, frequency, phase, start_time, .. } => {
+            Signal::Sine {
+                amplitude,
+                frequency,
+                phase,
+                start_time,
+                ..
+            } => {
                 if t < *start_time {
                     0.0
                 } else {
@@ -196,7 +237,13 @@ impl Signal {
     /// Second derivative d²y/dt² (zero on piecewise-linear segments).
     pub fn second_derivative(&self, t: f64) -> f64 {
         match self {
-            Signal::Sine { amplitude, frequency, phase, start_time, .. } if t >= *start_time => {
+            Signal::Sine {
+                amplitude,
+                frequency,
+                phase,
+                start_time,
+                ..
+            } if t >= *start_time => {
                 let w = 2.0 * std::f64::consts::PI * frequency;
                 -amplitude * w * w * (w * (t - start_time) + phase).sin()
             }
@@ -209,7 +256,11 @@ impl Signal {
         match self {
             Signal::Constant { .. } => vec![],
             Signal::Step { start_time, .. } | Signal::Sine { start_time, .. } => vec![*start_time],
-            Signal::Ramp { duration, start_time, .. } => vec![*start_time, start_time + duration],
+            Signal::Ramp {
+                duration,
+                start_time,
+                ..
+            } => vec![*start_time, start_time + duration],
             Signal::Table { points } => points.iter().map(|p| p[0]).collect(),
         }
     }
@@ -222,21 +273,40 @@ mod tests {
 
     #[test]
     fn ramp_and_step_values() {
-        let r = Signal::Ramp { height: 15.0, duration: 1.0, offset: 0.0, start_time: 0.0 };
+        let r = Signal::Ramp {
+            height: 15.0,
+            duration: 1.0,
+            offset: 0.0,
+            start_time: 0.0,
+        };
         assert_eq!(r.value(0.5), 7.5);
         assert_eq!(r.value(3.0), 15.0);
         assert_eq!(r.derivative(0.5), 15.0);
         assert_eq!(r.derivative(1.5), 0.0);
-        let s = Signal::Step { height: 1.0, offset: 0.0, start_time: 0.5 };
+        let s = Signal::Step {
+            height: 1.0,
+            offset: 0.0,
+            start_time: 0.5,
+        };
         assert_eq!((s.value(0.49), s.value(0.5)), (0.0, 1.0));
         assert_eq!(s.breakpoints(), vec![0.5]);
     }
 
     #[test]
     fn sine_derivatives_are_consistent() {
-        let s = Signal::Sine { amplitude: 2.0, frequency: 0.5, phase: 0.3, offset: 1.0, start_time: 0.0 };
+        let s = Signal::Sine {
+            amplitude: 2.0,
+            frequency: 0.5,
+            phase: 0.3,
+            offset: 1.0,
+            start_time: 0.0,
+        };
         let (t, h) = (0.7, 1e-6);
-        assert_relative_eq!(s.derivative(t), (s.value(t + h) - s.value(t - h)) / (2.0 * h), epsilon = 1e-7);
+        assert_relative_eq!(
+            s.derivative(t),
+            (s.value(t + h) - s.value(t - h)) / (2.0 * h),
+            epsilon = 1e-7
+        );
         assert_relative_eq!(
             s.second_derivative(t),
             (s.derivative(t + h) - s.derivative(t - h)) / (2.0 * h),
@@ -246,21 +316,29 @@ mod tests {
 
     #[test]
     fn table_interpolates_and_validates() {
-        let t = Signal::Table { points: vec![[0.0, 0.0], [1.0, 2.0], [2.0, 2.0]] };
+        let t = Signal::Table {
+            points: vec![[0.0, 0.0], [1.0, 2.0], [2.0, 2.0]],
+        };
         t.validate("load").unwrap();
         assert_eq!(t.value(0.25), 0.5);
         assert_eq!(t.value(5.0), 2.0);
         assert_eq!(t.derivative(0.5), 2.0);
-        let bad = Signal::Table { points: vec![[0.0, 0.0], [0.0, 1.0]] };
+        let bad = Signal::Table {
+            points: vec![[0.0, 0.0], [0.0, 1.0]],
+        };
         let e = bad.validate("load").unwrap_err().to_string();
         assert!(e.contains("load.points[1].t"), "{e}");
-        let e = Signal::constant(f64::NAN).validate("drive").unwrap_err().to_string();
+        let e = Signal::constant(f64::NAN)
+            .validate("drive")
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("drive.value") && e.contains("NaN"), "{e}");
     }
 
     #[test]
     fn serde_by_kind() {
-        let s: Signal = serde_json::from_str(r#"{"signal":"ramp","height":15,"duration":1}"#).unwrap();
+        let s: Signal =
+            serde_json::from_str(r#"{"signal":"ramp","height":15,"duration":1}"#).unwrap();
         assert_eq!(s.value(1.0), 15.0);
     }
 }

@@ -15,7 +15,7 @@ use crate::elements::ElementContext;
 use crate::error::SimulationError;
 use crate::model::Model;
 use crate::run::{Event, Run, Statistics};
-use crate::system::System;
+use crate::system::Dynamics;
 
 type Matrix = NalgebraMat<f64>;
 type State = NalgebraVec<f64>;
@@ -74,7 +74,11 @@ impl Default for SimulationOptions {
 impl SimulationOptions {
     /// Options ending at `end_time` with output every `output_interval`.
     pub fn new(end_time: f64, output_interval: f64) -> Self {
-        Self { end_time, output_interval, ..Self::default() }
+        Self {
+            end_time,
+            output_interval,
+            ..Self::default()
+        }
     }
 
     fn validate(&self) -> Result<(), SimulationError> {
@@ -82,7 +86,11 @@ impl SimulationOptions {
             if value.is_finite() && value > 0.0 {
                 Ok(())
             } else {
-                Err(SimulationError::InvalidOption { field, value, requirement: "finite and > 0" })
+                Err(SimulationError::InvalidOption {
+                    field,
+                    value,
+                    requirement: "finite and > 0",
+                })
             }
         };
         positive("end_time", self.end_time)?;
@@ -97,12 +105,15 @@ impl SimulationOptions {
 /// Simulates `model` from t = 0 to `options.end_time`.
 pub fn simulate(model: Model, options: &SimulationOptions) -> Result<Run, SimulationError> {
     options.validate()?;
-    let system = RefCell::new(System::new(model));
+    let system = RefCell::new(Dynamics::new(model));
     let (n, x0, roots) = {
         let s = system.borrow();
         (s.state_count(), s.initial_state(), s.guard_count())
     };
-    let solver_error = |e: diffsol::error::DiffsolError| SimulationError::Solver { time: 0.0, cause: e.to_string() };
+    let solver_error = |e: diffsol::error::DiffsolError| SimulationError::Solver {
+        time: 0.0,
+        cause: e.to_string(),
+    };
     let mut problem = OdeBuilder::<Matrix>::new()
         .t0(0.0)
         .rtol(options.rtol)
@@ -118,13 +129,27 @@ pub fn simulate(model: Model, options: &SimulationOptions) -> Result<Run, Simula
         .map_err(solver_error)?;
     problem.ode_options.max_number_timesteps = options.max_steps;
     match options.method {
-        Method::Bdf => drive(problem.bdf::<NalgebraLU<f64>>().map_err(solver_error)?, &system, options),
-        Method::Esdirk34 => drive(problem.esdirk34::<NalgebraLU<f64>>().map_err(solver_error)?, &system, options),
+        Method::Bdf => drive(
+            problem.bdf::<NalgebraLU<f64>>().map_err(solver_error)?,
+            &system,
+            options,
+        ),
+        Method::Esdirk34 => drive(
+            problem
+                .esdirk34::<NalgebraLU<f64>>()
+                .map_err(solver_error)?,
+            &system,
+            options,
+        ),
     }
 }
 
 /// The event loop over diffsol's `step()`.
-fn drive<'a, Eqn, S>(mut solver: S, system: &RefCell<System>, options: &SimulationOptions) -> Result<Run, SimulationError>
+fn drive<'a, Eqn, S>(
+    mut solver: S,
+    system: &RefCell<Dynamics>,
+    options: &SimulationOptions,
+) -> Result<Run, SimulationError>
 where
     Eqn: OdeEquations<T = f64, V = State> + 'a,
     S: OdeSolverMethod<'a, Eqn>,
@@ -139,26 +164,46 @@ where
     let mut restarts = 0;
     let mut events_per_element = vec![0usize; system.borrow().model.elements.len()];
     let mut recent: Vec<Vec<f64>> = vec![vec![]; events_per_element.len()];
-    let fail = |system: &RefCell<System>, t: f64, cause: String| -> SimulationError {
+    let fail = |system: &RefCell<Dynamics>, t: f64, cause: String| -> SimulationError {
         match system.borrow_mut().failure.take() {
-            Some(f) => SimulationError::Element { time: f.time, element: f.element, mode: f.mode, cause: f.cause },
+            Some(f) => SimulationError::Element {
+                time: f.time,
+                element: f.element,
+                mode: f.mode,
+                cause: f.cause,
+            },
             None => SimulationError::Solver { time: t, cause },
         }
     };
     loop {
         let t_now = solver.state().t;
-        let stop = breakpoints.last().copied().filter(|&b| b < end).unwrap_or(end);
-        solver.set_stop_time(stop).map_err(|e| fail(system, t_now, e.to_string()))?;
+        let stop = breakpoints
+            .last()
+            .copied()
+            .filter(|&b| b < end)
+            .unwrap_or(end);
+        solver
+            .set_stop_time(stop)
+            .map_err(|e| fail(system, t_now, e.to_string()))?;
         let reached = loop {
-            let reason = solver.step().map_err(|e| fail(system, solver.state().t, e.to_string()))?;
+            let reason = solver
+                .step()
+                .map_err(|e| fail(system, solver.state().t, e.to_string()))?;
             if let Some(f) = system.borrow_mut().failure.take() {
-                return Err(SimulationError::Element { time: f.time, element: f.element, mode: f.mode, cause: f.cause });
+                return Err(SimulationError::Element {
+                    time: f.time,
+                    element: f.element,
+                    mode: f.mode,
+                    cause: f.cause,
+                });
             }
             match reason {
                 OdeSolverStopReason::InternalTimestep => {
                     let t = solver.state().t;
                     while next_grid <= grid_count && grid(next_grid) <= t {
-                        let y = solver.interpolate(grid(next_grid)).map_err(|e| fail(system, t, e.to_string()))?;
+                        let y = solver
+                            .interpolate(grid(next_grid))
+                            .map_err(|e| fail(system, t, e.to_string()))?;
                         recorder.sample(system, grid(next_grid), y.batch_as_slice(0));
                         next_grid += 1;
                     }
@@ -166,11 +211,15 @@ where
                 OdeSolverStopReason::TstopReached => break solver.state().t,
                 OdeSolverStopReason::RootFound(t_root, _) => {
                     while next_grid <= grid_count && grid(next_grid) < t_root {
-                        let y = solver.interpolate(grid(next_grid)).map_err(|e| fail(system, t_root, e.to_string()))?;
+                        let y = solver
+                            .interpolate(grid(next_grid))
+                            .map_err(|e| fail(system, t_root, e.to_string()))?;
                         recorder.sample(system, grid(next_grid), y.batch_as_slice(0));
                         next_grid += 1;
                     }
-                    solver.state_mut_back(t_root).map_err(|e| fail(system, t_root, e.to_string()))?;
+                    solver
+                        .state_mut_back(t_root)
+                        .map_err(|e| fail(system, t_root, e.to_string()))?;
                     let y = solver.state().y.clone_as_vec();
                     recorder.sample(system, t_root, &y);
                     let changed = system.borrow_mut().update_modes(t_root, &y);
@@ -188,7 +237,11 @@ where
                                 to: t_root,
                             });
                         }
-                        recorder.run.events.push(Event { time: t_root, element: name, mode });
+                        recorder.run.events.push(Event {
+                            time: t_root,
+                            element: name,
+                            mode,
+                        });
                     }
                     restart(&mut solver, system, t_root, &y);
                     recorder.sample(system, t_root, &y);
@@ -197,7 +250,9 @@ where
         };
         // Grid points up to the stop time (the solver sits exactly at `reached`).
         while next_grid <= grid_count && grid(next_grid) <= reached {
-            let y = solver.interpolate(grid(next_grid)).map_err(|e| fail(system, reached, e.to_string()))?;
+            let y = solver
+                .interpolate(grid(next_grid))
+                .map_err(|e| fail(system, reached, e.to_string()))?;
             recorder.sample(system, grid(next_grid), y.batch_as_slice(0));
             next_grid += 1;
         }
@@ -233,7 +288,7 @@ where
 }
 
 /// Writes the state back with a consistent derivative for the new mode, so the solver restarts.
-fn restart<'a, Eqn, S>(solver: &mut S, system: &RefCell<System>, t: f64, y: &[f64])
+fn restart<'a, Eqn, S>(solver: &mut S, system: &RefCell<Dynamics>, t: f64, y: &[f64])
 where
     Eqn: OdeEquations<T = f64, V = State> + 'a,
     S: OdeSolverMethod<'a, Eqn>,
@@ -241,8 +296,10 @@ where
     let mut dy = vec![0.0; y.len()];
     system.borrow_mut().derivative(t, y, &mut dy);
     let state = solver.state_mut();
-    state.y.copy_from(&State::from_slice(y, state.y.context().clone()));
-    state.dy.copy_from(&State::from_slice(&dy, state.dy.context().clone()));
+    state.y.copy_from(&State::from_slice(y, *state.y.context()));
+    state
+        .dy
+        .copy_from(&State::from_slice(&dy, *state.dy.context()));
 }
 
 /// Samples channels into a [`Run`].
@@ -254,7 +311,7 @@ struct Recorder {
 }
 
 impl Recorder {
-    fn new(system: &System) -> Self {
+    fn new(system: &Dynamics) -> Self {
         let tree = &system.model.tree;
         // A body has meaningful position channels when it or a descendant has mass.
         let mut subtree_mass: Vec<f64> = tree.bodies.iter().map(|b| b.mass).collect();
@@ -269,7 +326,14 @@ impl Recorder {
             channels.push((format!("{}.phi", b.name), "rad"));
             channels.push((format!("{}.w", b.name), "rad/s"));
             if pos {
-                for (c, unit) in [("x", "m"), ("y", "m"), ("vx", "m/s"), ("vy", "m/s"), ("bearing.fx", "N"), ("bearing.fy", "N")] {
+                for (c, unit) in [
+                    ("x", "m"),
+                    ("y", "m"),
+                    ("vx", "m/s"),
+                    ("vy", "m/s"),
+                    ("bearing.fx", "N"),
+                    ("bearing.fy", "N"),
+                ] {
                     channels.push((format!("{}.{c}", b.name), unit));
                 }
             }
@@ -279,14 +343,18 @@ impl Recorder {
         }
         let columns = vec![vec![]; channels.len()];
         Self {
-            run: Run { channels, columns, ..Run::default() },
+            run: Run {
+                channels,
+                columns,
+                ..Run::default()
+            },
             sampling_evaluations: 0,
             has_position,
             row: vec![],
         }
     }
 
-    fn sample(&mut self, system: &RefCell<System>, t: f64, x: &[f64]) {
+    fn sample(&mut self, system: &RefCell<Dynamics>, t: f64, x: &[f64]) {
         let mut s = system.borrow_mut();
         let mut dx = vec![0.0; x.len()];
         s.derivative(t, x, &mut dx);
@@ -297,10 +365,20 @@ impl Recorder {
         for (i, f) in s.kin.frames.iter().enumerate() {
             self.row.extend([f.angle, f.angular_velocity]);
             if self.has_position[i] {
-                self.row.extend([f.position.x, f.position.y, f.velocity.x, f.velocity.y, bearings[i].x, bearings[i].y]);
+                self.row.extend([
+                    f.position.x,
+                    f.position.y,
+                    f.velocity.x,
+                    f.velocity.y,
+                    bearings[i].x,
+                    bearings[i].y,
+                ]);
             }
         }
-        let ctx = ElementContext { time: t, kinematics: &s.kin };
+        let ctx = ElementContext {
+            time: t,
+            kinematics: &s.kin,
+        };
         for e in &s.model.elements {
             e.record(&ctx, &mut self.row);
         }
@@ -308,12 +386,20 @@ impl Recorder {
     }
 }
 
-impl System {
+impl Dynamics {
     /// Sorted, distinct signal breakpoints in (0, end) of all elements and motions.
     fn breakpoints(&self, end: f64) -> Vec<f64> {
-        let mut b: Vec<f64> = self.model.elements.iter().flat_map(|e| e.breakpoints()).collect();
+        let mut b: Vec<f64> = self
+            .model
+            .elements
+            .iter()
+            .flat_map(|e| e.breakpoints())
+            .collect();
         for m in &self.model.tree.motions {
-            if let Motion::Position { signal } | Motion::Speed { signal } | Motion::Acceleration { signal } = m {
+            if let Motion::Position { signal }
+            | Motion::Speed { signal }
+            | Motion::Acceleration { signal } = m
+            {
                 b.extend(signal.breakpoints());
             }
         }

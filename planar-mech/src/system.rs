@@ -24,11 +24,14 @@ pub(crate) struct Counters {
     pub jvp: usize,
 }
 
-/// Model plus work space.
+/// The equations of motion of a model with their work space: x = (q, u), dx/dt = (u, u̇).
+///
+/// [`simulate`](crate::simulate) drives it; it is public for benchmarks, linearisation and
+/// custom drivers. [`Dynamics::derivative`] and [`Dynamics::jacobian_vector`] do not allocate.
 #[derive(Debug)]
-pub(crate) struct System {
-    pub model: Model,
-    pub kin: Kinematics,
+pub struct Dynamics {
+    pub(crate) model: Model,
+    pub(crate) kin: Kinematics,
     loads: Loads,
     q: Vec<f64>,
     u: Vec<f64>,
@@ -40,11 +43,12 @@ pub(crate) struct System {
     jvp_shifted: Vec<f64>,
     jvp_result: Vec<f64>,
     jvp_time: f64,
-    pub failure: Option<Failure>,
-    pub counters: Counters,
+    pub(crate) failure: Option<Failure>,
+    pub(crate) counters: Counters,
 }
 
-impl System {
+impl Dynamics {
+    /// Work space for `model`.
     pub fn new(model: Model) -> Self {
         let n = model.tree.dof_count;
         Self {
@@ -79,12 +83,17 @@ impl System {
     }
 
     /// Number of guard functions over all elements (at least one, a constant, for the solver).
-    pub fn guard_count(&self) -> usize {
-        self.model.elements.iter().map(|e| e.guard_count()).sum::<usize>().max(1)
+    pub(crate) fn guard_count(&self) -> usize {
+        self.model
+            .elements
+            .iter()
+            .map(|e| e.guard_count())
+            .sum::<usize>()
+            .max(1)
     }
 
     /// Sets q, u from the state, applies prescribed motions and runs forward kinematics.
-    pub fn update_kinematics(&mut self, t: f64, x: &[f64]) {
+    pub(crate) fn update_kinematics(&mut self, t: f64, x: &[f64]) {
         let n = self.model.tree.dof_count;
         self.q.copy_from_slice(&x[..n]);
         self.u.copy_from_slice(&x[n..2 * n]);
@@ -104,7 +113,10 @@ impl System {
     /// Evaluates the element wrenches at the current kinematics.
     fn apply_elements(&mut self, t: f64) {
         self.loads.clear();
-        let ctx = ElementContext { time: t, kinematics: &self.kin };
+        let ctx = ElementContext {
+            time: t,
+            kinematics: &self.kin,
+        };
         for e in &self.model.elements {
             if let Err(err) = e.apply(&ctx, &mut self.loads) {
                 if self.failure.is_none() {
@@ -119,7 +131,7 @@ impl System {
         }
     }
 
-    /// dx/dt = (u, u̇) at (t, x).
+    /// dx/dt = (u, u̇) at time `t` (s) and state `x` = (q, u); `dx` has the state's length.
     pub fn derivative(&mut self, t: f64, x: &[f64], dx: &mut [f64]) {
         self.counters.rhs += 1;
         let n = self.model.tree.dof_count;
@@ -129,7 +141,9 @@ impl System {
         self.model.tree.add_mass_matrix(&self.kin, &mut self.mass);
         let forces = self.accel.as_mut_slice();
         forces.fill(0.0);
-        self.model.tree.add_generalized_forces(&self.kin, &self.loads, self.model.gravity, forces);
+        self.model
+            .tree
+            .add_generalized_forces(&self.kin, &self.loads, self.model.gravity, forces);
         for (k, m) in self.model.tree.motions.iter().enumerate() {
             let a = match m {
                 Motion::Free => continue,
@@ -137,8 +151,8 @@ impl System {
                 Motion::Speed { signal } => signal.derivative(t),
                 Motion::Acceleration { signal } => signal.value(t),
             };
-            for i in 0..n {
-                forces[i] -= self.mass[(i, k)] * a;
+            for (i, f) in forces.iter_mut().enumerate() {
+                *f -= self.mass[(i, k)] * a;
                 self.mass[(i, k)] = 0.0;
                 self.mass[(k, i)] = 0.0;
             }
@@ -162,7 +176,7 @@ impl System {
         dx[n..2 * n].copy_from_slice(self.accel.as_slice());
     }
 
-    /// Jacobian-vector product J(x) v by a forward difference (the base value is cached for
+    /// Jacobian-vector product (∂f/∂x) v by a forward difference (the base value is cached for
     /// the repeated calls diffsol makes at one point while it builds the Jacobian).
     pub fn jacobian_vector(&mut self, t: f64, x: &[f64], v: &[f64], jv: &mut [f64]) {
         self.counters.jvp += 1;
@@ -194,15 +208,18 @@ impl System {
     }
 
     /// Forgets the cached Jacobian base point (after a mode change).
-    pub fn invalidate_cache(&mut self) {
+    pub(crate) fn invalidate_cache(&mut self) {
         self.jvp_time = f64::NAN;
     }
 
     /// Guard values of all elements at (t, x).
-    pub fn guards(&mut self, t: f64, x: &[f64], g: &mut [f64]) {
+    pub(crate) fn guards(&mut self, t: f64, x: &[f64], g: &mut [f64]) {
         self.update_kinematics(t, x);
         g.fill(1.0);
-        let ctx = ElementContext { time: t, kinematics: &self.kin };
+        let ctx = ElementContext {
+            time: t,
+            kinematics: &self.kin,
+        };
         let mut offset = 0;
         for e in &self.model.elements {
             let n = e.guard_count();
@@ -212,9 +229,12 @@ impl System {
     }
 
     /// Lets every element update its mode at (t, x); returns (element, new mode) of changes.
-    pub fn update_modes(&mut self, t: f64, x: &[f64]) -> Vec<(usize, &'static str)> {
+    pub(crate) fn update_modes(&mut self, t: f64, x: &[f64]) -> Vec<(usize, &'static str)> {
         self.update_kinematics(t, x);
-        let ctx = ElementContext { time: t, kinematics: &self.kin };
+        let ctx = ElementContext {
+            time: t,
+            kinematics: &self.kin,
+        };
         let mut changed = vec![];
         for (i, e) in self.model.elements.iter_mut().enumerate() {
             if let Some(mode) = e.update_mode(&ctx) {
@@ -226,7 +246,7 @@ impl System {
     }
 
     /// Joint reaction force on each body from its parent (world frame), after `derivative`.
-    pub fn joint_forces(&self) -> Vec<Vector2<f64>> {
+    pub(crate) fn joint_forces(&self) -> Vec<Vector2<f64>> {
         let tree = &self.model.tree;
         let j = &self.kin.jacobian;
         let mut f = vec![Vector2::zeros(); tree.bodies.len()];

@@ -84,7 +84,11 @@ impl Tree {
             }
             for (field, v) in [("mass", s.mass), ("inertia", s.inertia)] {
                 if !(v.is_finite() && v >= 0.0) {
-                    return Err(ModelError::invalid(format!("{}.{field}", s.name), v, "finite and >= 0"));
+                    return Err(ModelError::invalid(
+                        format!("{}.{field}", s.name),
+                        v,
+                        "finite and >= 0",
+                    ));
                 }
             }
             let o = s.joint.offset();
@@ -94,7 +98,11 @@ impl Tree {
                 Joint::Prismatic { axis, .. } => {
                     let n = Vector2::new(axis[0], axis[1]).norm();
                     if !(n.is_finite() && n > 0.0) {
-                        return Err(ModelError::invalid(format!("{}.joint.axis", s.name), n, "a finite non-zero vector"));
+                        return Err(ModelError::invalid(
+                            format!("{}.joint.axis", s.name),
+                            n,
+                            "a finite non-zero vector",
+                        ));
                     }
                 }
                 Joint::Rigid { angle, .. } => {
@@ -103,21 +111,34 @@ impl Tree {
                 _ => {}
             }
             let dofs = s.joint.dofs();
-            for (field, v) in [("initial_position", &s.initial_position), ("initial_speed", &s.initial_speed)] {
+            for (field, v) in [
+                ("initial_position", &s.initial_position),
+                ("initial_speed", &s.initial_speed),
+            ] {
                 if v.len() > dofs {
-                    return Err(ModelError::invalid(format!("{}.{field}", s.name), v.len() as f64, "at most one value per joint coordinate"));
+                    return Err(ModelError::invalid(
+                        format!("{}.{field}", s.name),
+                        v.len() as f64,
+                        "at most one value per joint coordinate",
+                    ));
                 }
                 for (k, x) in v.iter().enumerate() {
                     finite(format!("{}.{field}[{k}]", s.name), *x)?;
                 }
             }
             if s.motion.len() > dofs {
-                return Err(ModelError::invalid(format!("{}.motion", s.name), s.motion.len() as f64, "at most one motion per joint coordinate"));
+                return Err(ModelError::invalid(
+                    format!("{}.motion", s.name),
+                    s.motion.len() as f64,
+                    "at most one motion per joint coordinate",
+                ));
             }
             for (k, m) in s.motion.iter().enumerate() {
                 match m {
                     Motion::Free => {}
-                    Motion::Position { signal } | Motion::Speed { signal } | Motion::Acceleration { signal } => {
+                    Motion::Position { signal }
+                    | Motion::Speed { signal }
+                    | Motion::Acceleration { signal } => {
                         signal.validate(&format!("{}.motion[{k}].signal", s.name))?
                     }
                 }
@@ -128,10 +149,14 @@ impl Tree {
             parent_of.push(if s.parent == HOUSING {
                 None
             } else {
-                Some(*by_name.get(s.parent.as_str()).ok_or_else(|| ModelError::UnknownBody {
-                    owner: format!("{}.joint", s.name),
-                    name: s.parent.clone(),
-                })?)
+                Some(
+                    *by_name
+                        .get(s.parent.as_str())
+                        .ok_or_else(|| ModelError::UnknownBody {
+                            owner: format!("{}.joint", s.name),
+                            name: s.parent.clone(),
+                        })?,
+                )
             });
         }
         // Depth-first ordering; a body visited twice on the current path closes a cycle.
@@ -145,7 +170,12 @@ impl Tree {
                     2 => break,
                     1 => {
                         let pos = path.iter().position(|&p| p == i).unwrap_or(0);
-                        return Err(ModelError::Cycle(path[pos..].iter().map(|&p: &usize| specs[p].name.clone()).collect()));
+                        return Err(ModelError::Cycle(
+                            path[pos..]
+                                .iter()
+                                .map(|&p: &usize| specs[p].name.clone())
+                                .collect(),
+                        ));
                     }
                     _ => {}
                 }
@@ -185,7 +215,10 @@ impl Tree {
             let joint = match &s.joint {
                 Joint::Prismatic { offset, axis } => {
                     let a = Vector2::new(axis[0], axis[1]).normalize();
-                    Joint::Prismatic { offset: *offset, axis: [a.x, a.y] }
+                    Joint::Prismatic {
+                        offset: *offset,
+                        axis: [a.x, a.y],
+                    }
                 }
                 j => j.clone(),
             };
@@ -227,12 +260,22 @@ impl Tree {
                 Some(p) => (kin.frames[p], kin.bias[p]),
                 None => (FrameState::default(), Vector3::zeros()),
             };
-            let rot = Matrix2::new(parent.angle.cos(), -parent.angle.sin(), parent.angle.sin(), parent.angle.cos());
+            let rot = Matrix2::new(
+                parent.angle.cos(),
+                -parent.angle.sin(),
+                parent.angle.sin(),
+                parent.angle.cos(),
+            );
             let w = parent.angular_velocity;
             let k = b.first_dof;
             // Offset d from the parent origin to the child origin, and its rate relative to the parent.
             let (d, d_rel_rate, angle, omega) = match &b.joint {
-                Joint::Revolute { .. } => (rot * b.joint.offset(), Vector2::zeros(), parent.angle + q[k], w + u[k]),
+                Joint::Revolute { .. } => (
+                    rot * b.joint.offset(),
+                    Vector2::zeros(),
+                    parent.angle + q[k],
+                    w + u[k],
+                ),
                 Joint::Prismatic { axis, .. } => {
                     let a = rot * Vector2::new(axis[0], axis[1]);
                     (rot * b.joint.offset() + a * q[k], a * u[k], parent.angle, w)
@@ -243,7 +286,12 @@ impl Tree {
                     parent.angle + q[k + 2],
                     w + u[k + 2],
                 ),
-                Joint::Rigid { angle, .. } => (rot * b.joint.offset(), Vector2::zeros(), parent.angle + angle, w),
+                Joint::Rigid { angle, .. } => (
+                    rot * b.joint.offset(),
+                    Vector2::zeros(),
+                    parent.angle + angle,
+                    w,
+                ),
             };
             kin.frames[i] = FrameState {
                 position: parent.position + d,
@@ -252,7 +300,8 @@ impl Tree {
                 angular_velocity: omega,
             };
             let pd = perp(d);
-            let c_xy = Vector2::new(c_parent.x, c_parent.y) + pd * c_parent.z - d * (w * w) + perp(d_rel_rate) * (2.0 * w);
+            let c_xy = Vector2::new(c_parent.x, c_parent.y) + pd * c_parent.z - d * (w * w)
+                + perp(d_rel_rate) * (2.0 * w);
             kin.bias[i] = Vector3::new(c_xy.x, c_xy.y, c_parent.z);
             let r = 3 * i;
             if let Some(p) = b.parent {
@@ -314,7 +363,8 @@ impl Tree {
             let r = 3 * i;
             for &k in &b.dofs {
                 for &l in &b.dofs {
-                    mass[(k, l)] += b.mass * (j[(r, k)] * j[(r, l)] + j[(r + 1, k)] * j[(r + 1, l)])
+                    mass[(k, l)] += b.mass
+                        * (j[(r, k)] * j[(r, l)] + j[(r + 1, k)] * j[(r + 1, l)])
                         + b.inertia * j[(r + 2, k)] * j[(r + 2, l)];
                 }
             }
@@ -358,7 +408,10 @@ impl Tree {
             return Ok(());
         }
         let k = (0..n).find(|&k| m[(k, k)] <= 0.0).unwrap_or(0);
-        let body = self.bodies.iter().find(|b| b.first_dof <= k && k < b.first_dof + b.joint.dofs());
+        let body = self
+            .bodies
+            .iter()
+            .find(|b| b.first_dof <= k && k < b.first_dof + b.joint.dofs());
         Err(ModelError::invalid(
             format!("{}.inertia", body.map(|b| b.name.as_str()).unwrap_or("?")),
             0.0,

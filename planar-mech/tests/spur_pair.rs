@@ -4,7 +4,10 @@ mod common;
 
 use approx::assert_relative_eq;
 use common::*;
-use planar_mech::{simulate, AppliedTorque, BodySpec, Joint, ModelBuilder, Motion, Signal, SimulationOptions, HOUSING};
+use planar_mech::{
+    simulate, AppliedTorque, BodySpec, Joint, ModelBuilder, Motion, Signal, SimulationOptions,
+    HOUSING,
+};
 
 /// Free vibration of an undamped linear mesh: ω = √(k/m_e), m_e = J_A J_B/(J_A r_bB² + J_B r_bA²).
 #[test]
@@ -19,7 +22,9 @@ fn natural_frequency_and_energy_conservation() {
     let delta0 = 1e-6;
     let [body_a, body_b] = spur_bodies(a, j_a, j_b);
     let mut m = ModelBuilder::new();
-    m.body(body_a.at(&[delta0 / r_a])).body(body_b).element(mesh(contact(p, k, 0.0)));
+    m.body(body_a.at(&[delta0 / r_a]))
+        .body(body_b)
+        .element(mesh(contact(p, k, 0.0)));
     let options = SimulationOptions {
         // At rtol 1e-9 the BDF drift is 1.1e-6 (atol 1e-14); 1e-10 keeps it at 2e-7.
         rtol: 1e-10,
@@ -38,14 +43,20 @@ fn natural_frequency_and_energy_conservation() {
     }
     let half_periods = (crossings.len() - 1) as f64;
     let measured = 2.0 * (crossings[crossings.len() - 1] - crossings[0]) / half_periods;
-    println!("period {period:e}, measured {measured:e}, stats {}", run.statistics);
+    println!(
+        "period {period:e}, measured {measured:e}, stats {}",
+        run.statistics
+    );
     assert_relative_eq!(measured, period, max_relative = 1e-4);
     let (wa, wb) = (run.channel("a.w").unwrap(), run.channel("b.w").unwrap());
     let energy: Vec<f64> = (0..t.len())
         .map(|i| 0.5 * j_a * wa[i] * wa[i] + 0.5 * j_b * wb[i] * wb[i] + 0.5 * k * xi[i] * xi[i])
         .collect();
     let e0 = 0.5 * k * delta0 * delta0;
-    let drift = energy.iter().map(|e| (e - e0).abs() / e0).fold(0.0, f64::max);
+    let drift = energy
+        .iter()
+        .map(|e| (e - e0).abs() / e0)
+        .fold(0.0, f64::max);
     println!("max relative energy drift {drift:e}");
     assert!(drift < 1e-6, "energy drift {drift}");
 }
@@ -58,16 +69,38 @@ fn steady_state(internal: bool) {
     let a = p.nominal_centre_distance;
     let load = 20.0;
     let w_a = 10.0;
-    let ratio = if internal { z_a as f64 / z_b as f64 } else { -(z_a as f64) / z_b as f64 };
+    let ratio = if internal {
+        z_a as f64 / z_b as f64
+    } else {
+        -(z_a as f64) / z_b as f64
+    };
     let mut m = ModelBuilder::new();
     m.body(
-        BodySpec::new("a", 0.5, 1e-4, HOUSING, Joint::revolute(0.0, 0.0))
-            .driven(Motion::Speed { signal: Signal::constant(w_a) }),
+        BodySpec::new("a", 0.5, 1e-4, HOUSING, Joint::revolute(0.0, 0.0)).driven(Motion::Speed {
+            signal: Signal::constant(w_a),
+        }),
     )
-    .body(BodySpec::new("b", 1.0, 4e-4, HOUSING, Joint::revolute(if internal { -a } else { a }, 0.0)).moving(&[ratio * w_a]))
+    .body(
+        BodySpec::new(
+            "b",
+            1.0,
+            4e-4,
+            HOUSING,
+            Joint::revolute(if internal { -a } else { a }, 0.0),
+        )
+        .moving(&[ratio * w_a]),
+    )
     .element(mesh(contact(p, 4e8, 4e5)))
-    .element(AppliedTorque::new("load", "b", Signal::constant(-load * ratio.signum())));
-    let options = SimulationOptions { rtol: 1e-9, atol: 1e-12, ..SimulationOptions::new(0.05, 1e-3) };
+    .element(AppliedTorque::new(
+        "load",
+        "b",
+        Signal::constant(-load * ratio.signum()),
+    ));
+    let options = SimulationOptions {
+        rtol: 1e-9,
+        atol: 1e-12,
+        ..SimulationOptions::new(0.05, 1e-3)
+    };
     let run = simulate(m.build().unwrap(), &options).unwrap();
     let w_b = run.last("b.w").unwrap();
     assert_relative_eq!(w_b / w_a, ratio, max_relative = 1e-6);
@@ -77,7 +110,11 @@ fn steady_state(internal: bool) {
     // Torque balance of B and the lever of A.
     assert_relative_eq!(tau_b, load * ratio.signum(), max_relative = 1e-6);
     assert_relative_eq!(force.abs(), (tau_a / r_a).abs(), max_relative = 1e-9);
-    assert_relative_eq!(tau_a / tau_b, r_a / r_b * if internal { -1.0 } else { 1.0 }, max_relative = 1e-6);
+    assert_relative_eq!(
+        tau_a / tau_b,
+        r_a / r_b * if internal { -1.0 } else { 1.0 },
+        max_relative = 1e-6
+    );
     for body in ["a", "b"] {
         let fx = run.last(&format!("{body}.bearing.fx")).unwrap();
         let fy = run.last(&format!("{body}.bearing.fy")).unwrap();

@@ -8,7 +8,12 @@ fn main() -> std::process::ExitCode {
     let started = std::time::Instant::now();
     match examples::models::epicyclic::run(&args) {
         Ok(run) => {
-            println!("epicyclic: {} rows in {:.3} s wall; {}", run.time.len(), started.elapsed().as_secs_f64(), run.statistics);
+            println!(
+                "epicyclic: {} rows in {:.3} s wall; {}",
+                run.time.len(),
+                started.elapsed().as_secs_f64(),
+                run.statistics
+            );
             println!("wrote {}", args.out.join("epicyclic.csv").display());
             std::process::ExitCode::SUCCESS
         }

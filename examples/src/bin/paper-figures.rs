@@ -8,9 +8,14 @@ type Example = fn(&ExampleArgs) -> Result<Run, Box<dyn std::error::Error>>;
 
 fn main() -> std::process::ExitCode {
     let args = ExampleArgs::parse();
-    let examples: [(&str, Example); 2] =
-        [("spur_gear", examples::models::spur_gear::run), ("epicyclic", examples::models::epicyclic::run)];
-    println!("{:<12} {:>8} {:>10} {:>8} {:>8}  output", "example", "rows", "wall [s]", "steps", "events");
+    let examples: [(&str, Example); 2] = [
+        ("spur_gear", examples::models::spur_gear::run),
+        ("epicyclic", examples::models::epicyclic::run),
+    ];
+    println!(
+        "{:<12} {:>8} {:>10} {:>8} {:>8}  output",
+        "example", "rows", "wall [s]", "steps", "events"
+    );
     let mut failed = false;
     for (name, run) in examples {
         let started = std::time::Instant::now();

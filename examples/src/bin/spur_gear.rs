@@ -8,7 +8,12 @@ fn main() -> std::process::ExitCode {
     let started = std::time::Instant::now();
     match examples::models::spur_gear::run(&args) {
         Ok(run) => {
-            println!("spur_gear: {} rows in {:.3} s wall; {}", run.time.len(), started.elapsed().as_secs_f64(), run.statistics);
+            println!(
+                "spur_gear: {} rows in {:.3} s wall; {}",
+                run.time.len(),
+                started.elapsed().as_secs_f64(),
+                run.statistics
+            );
             println!("wrote {}", args.out.join("spur_gear.csv").display());
             std::process::ExitCode::SUCCESS
         }

@@ -4,12 +4,15 @@
 //! carrier and ring on bearings to the housing, a 20 N·m load on the carrier. Solid steel
 //! wheels; the carrier arm is 0.5 kg, 5e-4 kg·m².
 //!
-//! Written channels: `sun.w`, `planet.w`, `carrier.w`, `ring.w` [rad/s]; `sun.tau`, `ring.tau`,
-//! `carrier.tau` [N·m] — the torque each member receives from the meshes (the carrier's through
-//! the planet bearing) — and the planet's bearing force `planet.bearing.fx`, `.fy` [N].
+//! Written channels: `sun.w`, `planet.w`, `carrier.w`, `ring.w` (rad/s); `sun.tau`, `ring.tau`,
+//! `carrier.tau` (N·m) — the torque each member receives from the meshes (the carrier's through
+//! the planet bearing) — and the planet's bearing force `planet.bearing.fx`, `.fy` (N).
 
 use gear_core::{PairGeometry, WheelParameters};
-use planar_mech::{simulate, AppliedTorque, BodySpec, GearMesh, Joint, Model, ModelBuilder, Motion, Run, Signal, SimulationOptions, HOUSING};
+use planar_mech::{
+    simulate, AppliedTorque, BodySpec, GearMesh, Joint, Model, ModelBuilder, Motion, Run, Signal,
+    SimulationOptions, HOUSING,
+};
 
 use super::{paper_contact, steel_disc};
 use crate::cli::ExampleArgs;
@@ -38,29 +41,87 @@ pub fn model() -> Result<Model, Box<dyn std::error::Error>> {
     let (m_s, j_s) = steel_disc(sun.reference_radius, b);
     let (m_p, j_p) = steel_disc(planet.reference_radius, b);
     let mut m = ModelBuilder::new();
-    m.body(BodySpec::new("sun", m_s, j_s, HOUSING, Joint::revolute(0.0, 0.0)).driven(Motion::Speed { signal: Signal::constant(w_s) }))
-        .body(BodySpec::new("ring", 1.0, 4e-3, HOUSING, Joint::revolute(0.0, 0.0)).driven(Motion::Speed { signal: Signal::constant(w_r) }))
-        .body(BodySpec::new("carrier", 0.5, 5e-4, HOUSING, Joint::revolute(0.0, 0.0)).moving(&[w_c]))
-        .body(BodySpec::new("planet", m_p, j_p, "carrier", Joint::revolute(arm, 0.0)).moving(&[w_p_rel]))
-        .element(GearMesh::new("sun_planet", "sun", "planet", paper_contact(sun_planet)))
-        .element(GearMesh::new("planet_ring", "planet", "ring", paper_contact(planet_ring)))
-        .element(AppliedTorque::new("load", "carrier", Signal::constant(-LOAD)));
+    m.body(
+        BodySpec::new("sun", m_s, j_s, HOUSING, Joint::revolute(0.0, 0.0)).driven(Motion::Speed {
+            signal: Signal::constant(w_s),
+        }),
+    )
+    .body(
+        BodySpec::new("ring", 1.0, 4e-3, HOUSING, Joint::revolute(0.0, 0.0)).driven(
+            Motion::Speed {
+                signal: Signal::constant(w_r),
+            },
+        ),
+    )
+    .body(BodySpec::new("carrier", 0.5, 5e-4, HOUSING, Joint::revolute(0.0, 0.0)).moving(&[w_c]))
+    .body(
+        BodySpec::new("planet", m_p, j_p, "carrier", Joint::revolute(arm, 0.0)).moving(&[w_p_rel]),
+    )
+    .element(GearMesh::new(
+        "sun_planet",
+        "sun",
+        "planet",
+        paper_contact(sun_planet),
+    ))
+    .element(GearMesh::new(
+        "planet_ring",
+        "planet",
+        "ring",
+        paper_contact(planet_ring),
+    ))
+    .element(AppliedTorque::new(
+        "load",
+        "carrier",
+        Signal::constant(-LOAD),
+    ));
     Ok(m.build()?)
 }
 
 /// Runs the example and writes `epicyclic.csv`.
 pub fn run(args: &ExampleArgs) -> Result<Run, Box<dyn std::error::Error>> {
     let end = if args.quick { 0.05 } else { 0.5 };
-    let mut run = simulate(model()?, &SimulationOptions { rtol: 1e-9, atol: 1e-12, ..SimulationOptions::new(end, end / 1000.0) })?;
-    let get = |n: &str| run.channel(n).map(|c| c.to_vec()).ok_or_else(|| format!("no channel {n}"));
-    let (px, py, fx, fy, cx, cy) = (get("planet.x")?, get("planet.y")?, get("planet.bearing.fx")?, get("planet.bearing.fy")?, get("carrier.x")?, get("carrier.y")?);
+    let mut run = simulate(
+        model()?,
+        &SimulationOptions {
+            rtol: 1e-9,
+            atol: 1e-12,
+            ..SimulationOptions::new(end, end / 1000.0)
+        },
+    )?;
+    let get = |n: &str| {
+        run.channel(n)
+            .map(|c| c.to_vec())
+            .ok_or_else(|| format!("no channel {n}"))
+    };
+    let (px, py, fx, fy, cx, cy) = (
+        get("planet.x")?,
+        get("planet.y")?,
+        get("planet.bearing.fx")?,
+        get("planet.bearing.fy")?,
+        get("carrier.x")?,
+        get("carrier.y")?,
+    );
     // The carrier receives minus the planet's bearing force at the planet centre.
-    let carrier_tau = (0..px.len()).map(|i| -((px[i] - cx[i]) * fy[i] - (py[i] - cy[i]) * fx[i])).collect();
+    let carrier_tau = (0..px.len())
+        .map(|i| -((px[i] - cx[i]) * fy[i] - (py[i] - cy[i]) * fx[i]))
+        .collect();
     let (sun_tau, ring_tau) = (get("sun_planet.tau_a")?, get("planet_ring.tau_b")?);
     run.add_channel("carrier.tau", "N.m", carrier_tau);
     run.add_channel("sun.tau", "N.m", sun_tau);
     run.add_channel("ring.tau", "N.m", ring_tau);
-    let names = ["sun.w", "planet.w", "carrier.w", "ring.w", "sun.tau", "ring.tau", "carrier.tau", "planet.bearing.fx", "planet.bearing.fy", "sun_planet.force", "planet_ring.force"];
+    let names = [
+        "sun.w",
+        "planet.w",
+        "carrier.w",
+        "ring.w",
+        "sun.tau",
+        "ring.tau",
+        "carrier.tau",
+        "planet.bearing.fx",
+        "planet.bearing.fy",
+        "sun_planet.force",
+        "planet_ring.force",
+    ];
     let columns: Vec<(&str, &str)> = names.iter().map(|n| (*n, *n)).collect();
     run.write_csv_channels(&args.out.join("epicyclic.csv"), &columns)?;
     Ok(run)

@@ -13,7 +13,12 @@ pub const STEEL_DENSITY: f64 = 7850.0;
 
 /// A lossless contact with the paper's linear mesh (20e6 N/m, 20e3 N·s/m per mm face width).
 pub fn paper_contact(pair: PairGeometry) -> GearContact<NoFriction, Linear, NoError> {
-    GearContact::new(pair, Box::new(NoFriction), Box::new(Linear::default()), Box::new(NoError))
+    GearContact::new(
+        pair,
+        Box::new(NoFriction),
+        Box::new(Linear::default()),
+        Box::new(NoError),
+    )
 }
 
 /// Mass (kg) and polar inertia (kg·m²) of a solid steel disc of radius r and width b (m).

@@ -13,14 +13,15 @@ use gear_elasticity::Linear;
 use gear_forcing::NoError;
 use gear_friction::NoFriction;
 use planar_mech::{
-    simulate, AppliedTorque, BodySpec, GearMesh, Joint, Model, ModelBuilder, Motion, Run, Signal, SimulationOptions,
-    HOUSING,
+    simulate, AppliedTorque, BodySpec, GearMesh, Joint, Model, ModelBuilder, Motion, Run, Signal,
+    SimulationOptions, HOUSING,
 };
 
 use crate::cli::ExampleArgs;
 
 /// The reference file in `shared/reference`.
-pub const REFERENCE: &str = "planarmechanics-2.0.0-alpha/PlanarMechanics.GearComponents.Examples.SpurGear.csv";
+pub const REFERENCE: &str =
+    "planarmechanics-2.0.0-alpha/PlanarMechanics.GearComponents.Examples.SpurGear.csv";
 
 /// Builds the model.
 pub fn model() -> Result<Model, Box<dyn std::error::Error>> {
@@ -31,22 +32,48 @@ pub fn model() -> Result<Model, Box<dyn std::error::Error>> {
     let contact = GearContact::new(pair, Box::new(NoFriction), Box::new(law), Box::new(NoError));
     let mut m = ModelBuilder::new();
     m.body(
-        BodySpec::new("gearA", 1.0, 1e-3, HOUSING, Joint::revolute(0.0, 0.0))
-            .driven(Motion::Speed { signal: Signal::constant(1.0) }),
+        BodySpec::new("gearA", 1.0, 1e-3, HOUSING, Joint::revolute(0.0, 0.0)).driven(
+            Motion::Speed {
+                signal: Signal::constant(1.0),
+            },
+        ),
     )
     .body(BodySpec::new("gearB", 1.0, 1e-3, HOUSING, Joint::revolute(2.0, 0.0)).moving(&[-1.0]))
-    .element(GearMesh::new("gearwheelExternal", "gearA", "gearB", contact))
-    .element(AppliedTorque::new("torque", "gearB", Signal::constant(10.0)));
+    .element(GearMesh::new(
+        "gearwheelExternal",
+        "gearA",
+        "gearB",
+        contact,
+    ))
+    .element(AppliedTorque::new(
+        "torque",
+        "gearB",
+        Signal::constant(10.0),
+    ));
     Ok(m.build()?)
 }
 
 /// Runs the example and writes `spur_gear.csv` with the reference's column names.
 pub fn run(args: &ExampleArgs) -> Result<Run, Box<dyn std::error::Error>> {
     let end = if args.quick { 1.0 } else { 10.0 };
-    let mut run = simulate(model()?, &SimulationOptions { rtol: 1e-8, atol: 1e-10, ..SimulationOptions::new(end, end / 5000.0) })?;
-    let bearing: Vec<f64> = run.channel("gearB.phi").ok_or("no gearB.phi")?.iter().map(|p| -p).collect();
+    let mut run = simulate(
+        model()?,
+        &SimulationOptions {
+            rtol: 1e-8,
+            atol: 1e-10,
+            ..SimulationOptions::new(end, end / 5000.0)
+        },
+    )?;
+    let bearing: Vec<f64> = run
+        .channel("gearB.phi")
+        .ok_or("no gearB.phi")?
+        .iter()
+        .map(|p| -p)
+        .collect();
     run.add_channel("gearB_Bearing.phi", "rad", bearing);
-    let theta = run.channel("gearwheelExternal.centre_line_angle").ok_or("no centre line")?;
+    let theta = run
+        .channel("gearwheelExternal.centre_line_angle")
+        .ok_or("no centre line")?;
     let phi_gear: Vec<f64> = theta.iter().map(|t| t - theta[0]).collect();
     run.add_channel("gearwheelExternal.phi_gear", "rad", phi_gear);
     run.write_csv_channels(

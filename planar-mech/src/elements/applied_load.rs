@@ -19,7 +19,12 @@ pub struct AppliedTorque {
 impl AppliedTorque {
     /// Torque `signal` (N·m) on body `body`.
     pub fn new(name: &str, body: &str, signal: Signal) -> Self {
-        Self { name: name.into(), body: body.into(), signal, anchor: Anchor::Housing }
+        Self {
+            name: name.into(),
+            body: body.into(),
+            signal,
+            anchor: Anchor::Housing,
+        }
     }
 }
 
@@ -84,7 +89,11 @@ impl ForceElement for AppliedForce {
         self.signal.validate(&format!("{}.signal", self.name))?;
         let n = self.direction.norm();
         if !(n.is_finite() && n > 0.0) {
-            return Err(ModelError::invalid(format!("{}.direction", self.name), n, "a finite non-zero vector"));
+            return Err(ModelError::invalid(
+                format!("{}.direction", self.name),
+                n,
+                "a finite non-zero vector",
+            ));
         }
         self.direction /= n;
         self.anchor = bodies.resolve(&self.name, &self.body)?;
@@ -92,7 +101,11 @@ impl ForceElement for AppliedForce {
     }
 
     fn apply(&self, ctx: &ElementContext, loads: &mut Loads) -> Result<(), ElementError> {
-        loads.add(self.anchor, self.direction * self.signal.value(ctx.time), 0.0);
+        loads.add(
+            self.anchor,
+            self.direction * self.signal.value(ctx.time),
+            0.0,
+        );
         Ok(())
     }
 

@@ -62,7 +62,10 @@ where
     }
 
     fn gear_error(&self, e: gear_core::GearError) -> ModelError {
-        ModelError::Gear { element: self.name.clone(), source: e }
+        ModelError::Gear {
+            element: self.name.clone(),
+            source: e,
+        }
     }
 }
 
@@ -77,16 +80,34 @@ where
     }
 
     fn bind(&mut self, bodies: &BodyTable) -> Result<(), ModelError> {
-        self.anchors = [bodies.resolve(&self.name, &self.wheels[0])?, bodies.resolve(&self.name, &self.wheels[1])?];
+        self.anchors = [
+            bodies.resolve(&self.name, &self.wheels[0])?,
+            bodies.resolve(&self.name, &self.wheels[1])?,
+        ];
         Ok(())
     }
 
-    fn prepare(&mut self, reference: &ElementContext, initial: &ElementContext) -> Result<(), ModelError> {
-        let (ra, rb) = (reference.frame(self.anchors[0]), reference.frame(self.anchors[1]));
-        self.contact.assemble_at(&ra, &rb).map_err(|e| self.gear_error(e))?;
-        let (a, b) = (initial.frame(self.anchors[0]), initial.frame(self.anchors[1]));
+    fn prepare(
+        &mut self,
+        reference: &ElementContext,
+        initial: &ElementContext,
+    ) -> Result<(), ModelError> {
+        let (ra, rb) = (
+            reference.frame(self.anchors[0]),
+            reference.frame(self.anchors[1]),
+        );
+        self.contact
+            .assemble_at(&ra, &rb)
+            .map_err(|e| self.gear_error(e))?;
+        let (a, b) = (
+            initial.frame(self.anchors[0]),
+            initial.frame(self.anchors[1]),
+        );
         self.clearance = self.contact.has_clearance();
-        self.mode = self.contact.flank_mode(&a, &b).map_err(|e| self.gear_error(e))?;
+        self.mode = self
+            .contact
+            .flank_mode(&a, &b)
+            .map_err(|e| self.gear_error(e))?;
         Ok(())
     }
 

@@ -31,7 +31,10 @@ pub struct ChannelSpec {
 impl ChannelSpec {
     /// A channel `name [unit]`.
     pub fn new(name: impl Into<String>, unit: &'static str) -> Self {
-        Self { name: name.into(), unit }
+        Self {
+            name: name.into(),
+            unit,
+        }
     }
 }
 
@@ -60,7 +63,10 @@ pub struct Loads {
 
 impl Loads {
     pub(crate) fn new(bodies: usize) -> Self {
-        Self { forces: vec![Vector2::zeros(); bodies], torques: vec![0.0; bodies] }
+        Self {
+            forces: vec![Vector2::zeros(); bodies],
+            torques: vec![0.0; bodies],
+        }
     }
 
     pub(crate) fn clear(&mut self) {
@@ -77,7 +83,13 @@ impl Loads {
     }
 
     /// Adds a force acting at world point `point` of the body (its moment about the origin too).
-    pub fn add_at_point(&mut self, anchor: Anchor, frame: &FrameState, point: Vector2<f64>, force: Vector2<f64>) {
+    pub fn add_at_point(
+        &mut self,
+        anchor: Anchor,
+        frame: &FrameState,
+        point: Vector2<f64>,
+        force: Vector2<f64>,
+    ) {
         let r = point - frame.position;
         self.add(anchor, force, r.x * force.y - r.y * force.x);
     }
@@ -106,7 +118,11 @@ pub trait ForceElement: Debug + Send + Sync {
 
     /// Called once before the run: `reference` is the configuration with every joint
     /// coordinate zero (where meshes are assembled), `initial` the initial state.
-    fn prepare(&mut self, _reference: &ElementContext, _initial: &ElementContext) -> Result<(), ModelError> {
+    fn prepare(
+        &mut self,
+        _reference: &ElementContext,
+        _initial: &ElementContext,
+    ) -> Result<(), ModelError> {
         Ok(())
     }
 

@@ -41,7 +41,10 @@ impl RotationalSpringDamper {
 
     fn relative(&self, ctx: &ElementContext) -> (f64, f64) {
         let (a, b) = (ctx.frame(self.anchors[0]), ctx.frame(self.anchors[1]));
-        (b.angle - a.angle - self.rest_angle, b.angular_velocity - a.angular_velocity)
+        (
+            b.angle - a.angle - self.rest_angle,
+            b.angular_velocity - a.angular_velocity,
+        )
     }
 
     fn torque(&self, ctx: &ElementContext) -> f64 {
@@ -58,13 +61,24 @@ impl ForceElement for RotationalSpringDamper {
     fn bind(&mut self, bodies: &BodyTable) -> Result<(), ModelError> {
         for (field, v) in [("stiffness", self.stiffness), ("damping", self.damping)] {
             if !(v.is_finite() && v >= 0.0) {
-                return Err(ModelError::invalid(format!("{}.{field}", self.name), v, "finite and >= 0"));
+                return Err(ModelError::invalid(
+                    format!("{}.{field}", self.name),
+                    v,
+                    "finite and >= 0",
+                ));
             }
         }
         if !self.rest_angle.is_finite() {
-            return Err(ModelError::invalid(format!("{}.rest_angle", self.name), self.rest_angle, "finite"));
+            return Err(ModelError::invalid(
+                format!("{}.rest_angle", self.name),
+                self.rest_angle,
+                "finite",
+            ));
         }
-        self.anchors = [bodies.resolve(&self.name, &self.bodies[0])?, bodies.resolve(&self.name, &self.bodies[1])?];
+        self.anchors = [
+            bodies.resolve(&self.name, &self.bodies[0])?,
+            bodies.resolve(&self.name, &self.bodies[1])?,
+        ];
         Ok(())
     }
 

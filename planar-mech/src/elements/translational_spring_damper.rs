@@ -34,7 +34,10 @@ impl TranslationalSpringDamper {
         Self {
             name: name.into(),
             bodies: [a.into(), b.into()],
-            points: [Vector2::new(point_a[0], point_a[1]), Vector2::new(point_b[0], point_b[1])],
+            points: [
+                Vector2::new(point_a[0], point_a[1]),
+                Vector2::new(point_b[0], point_b[1]),
+            ],
             stiffness,
             damping,
             rest_length,
@@ -44,7 +47,10 @@ impl TranslationalSpringDamper {
 
     fn point(frame: &FrameState, local: Vector2<f64>) -> (Vector2<f64>, Vector2<f64>) {
         let r = Rotation2::new(frame.angle) * local;
-        (frame.position + r, frame.velocity + Vector2::new(-r.y, r.x) * frame.angular_velocity)
+        (
+            frame.position + r,
+            frame.velocity + Vector2::new(-r.y, r.x) * frame.angular_velocity,
+        )
     }
 
     /// (length, rate, unit direction a→b, points) at this instant.
@@ -65,12 +71,23 @@ impl ForceElement for TranslationalSpringDamper {
     }
 
     fn bind(&mut self, bodies: &BodyTable) -> Result<(), ModelError> {
-        for (field, v) in [("stiffness", self.stiffness), ("damping", self.damping), ("rest_length", self.rest_length)] {
+        for (field, v) in [
+            ("stiffness", self.stiffness),
+            ("damping", self.damping),
+            ("rest_length", self.rest_length),
+        ] {
             if !(v.is_finite() && v >= 0.0) {
-                return Err(ModelError::invalid(format!("{}.{field}", self.name), v, "finite and >= 0"));
+                return Err(ModelError::invalid(
+                    format!("{}.{field}", self.name),
+                    v,
+                    "finite and >= 0",
+                ));
             }
         }
-        self.anchors = [bodies.resolve(&self.name, &self.bodies[0])?, bodies.resolve(&self.name, &self.bodies[1])?];
+        self.anchors = [
+            bodies.resolve(&self.name, &self.bodies[0])?,
+            bodies.resolve(&self.name, &self.bodies[1])?,
+        ];
         Ok(())
     }
 
@@ -92,6 +109,9 @@ impl ForceElement for TranslationalSpringDamper {
 
     fn record(&self, ctx: &ElementContext, out: &mut Vec<f64>) {
         let (s, rate, _, _) = self.state(ctx);
-        out.extend([s, self.stiffness * (s - self.rest_length) + self.damping * rate]);
+        out.extend([
+            s,
+            self.stiffness * (s - self.rest_length) + self.damping * rate,
+        ]);
     }
 }

@@ -15,7 +15,9 @@ pub fn alpha() -> f64 {
 }
 
 pub fn pair(z_a: u32, z_b: u32, internal: bool) -> PairGeometry {
-    let a = WheelParameters::external(z_a, MODULE, alpha(), FACE_WIDTH).build("a").unwrap();
+    let a = WheelParameters::external(z_a, MODULE, alpha(), FACE_WIDTH)
+        .build("a")
+        .unwrap();
     let b = if internal {
         WheelParameters::internal(z_b, MODULE, alpha(), FACE_WIDTH)
     } else {

@@ -1,0 +1,45 @@
+//! The right-hand side and its Jacobian-vector product do not allocate.
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+struct Counting;
+static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        unsafe { System.dealloc(ptr, layout) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+#[test]
+fn epicyclic_rhs_and_jvp_do_not_allocate() {
+    let mut dynamics = planar_mech::Dynamics::new(examples::models::epicyclic::model().unwrap());
+    let x = dynamics.initial_state();
+    let mut dx = vec![0.0; x.len()];
+    let mut jv = vec![0.0; x.len()];
+    let v: Vec<f64> = (0..x.len())
+        .map(|i| if i == 3 { 1.0 } else { 0.0 })
+        .collect();
+    dynamics.derivative(0.0, &x, &mut dx);
+    dynamics.jacobian_vector(0.0, &x, &v, &mut jv);
+    let before = ALLOCATIONS.load(Ordering::Relaxed);
+    for i in 0..1000 {
+        dynamics.derivative(1e-4 * i as f64, &x, &mut dx);
+        dynamics.jacobian_vector(1e-4 * i as f64, &x, &v, &mut jv);
+    }
+    let after = ALLOCATIONS.load(Ordering::Relaxed);
+    assert_eq!(
+        after - before,
+        0,
+        "allocations in 1000 RHS + JVP evaluations"
+    );
+    assert!(dx.iter().all(|d| d.is_finite()));
+}
