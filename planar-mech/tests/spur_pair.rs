@@ -57,7 +57,8 @@ fn natural_frequency_and_energy_conservation() {
         .iter()
         .map(|e| (e - e0).abs() / e0)
         .fold(0.0, f64::max);
-    println!("max relative energy drift {drift:e}");
+    let last = (energy[energy.len() - 1] - e0).abs() / e0;
+    println!("max relative energy drift {drift:e}, at the end {last:e}");
     assert!(drift < 1e-6, "energy drift {drift}");
 }
 
