@@ -4,6 +4,9 @@
 //! A crate whose items are never named by the final binary is not linked, and its entries
 //! (and typetag names) are then missing: name it once, e.g. `use my_laws as _;`.
 
+use serde::de::DeserializeOwned;
+use serde::Serialize;
+
 use crate::laws::{ForcingError, FrictionLaw, StiffnessLaw};
 
 /// One registered law: its serialisation name, a one-line summary and a default instance.
@@ -45,4 +48,35 @@ pub fn stiffness_laws() -> Vec<&'static StiffnessLawEntry> {
 /// Every linked forcing-error law, sorted by name.
 pub fn forcing_errors() -> Vec<&'static ForcingErrorEntry> {
     sorted(inventory::iter::<ForcingErrorEntry>.into_iter().collect())
+}
+
+/// Checks that every entry's default serialises as `{"law": NAME, ...}` and deserialises back
+/// to the same value, and that the list is not empty (an unlinked crate gives an empty list).
+/// Plugin authors call it in a test with their crate named (`use my_laws as _;`).
+pub fn verify_round_trip<L: ?Sized>(entries: &[&'static LawEntry<L>]) -> Result<(), String>
+where
+    Box<L>: Serialize + DeserializeOwned,
+{
+    if entries.is_empty() {
+        return Err(
+            "the catalogue is empty: is the law crate linked (`use my_laws as _;`)?".into(),
+        );
+    }
+    for e in entries {
+        let json =
+            serde_json::to_value((e.default)()).map_err(|err| format!("{}: {err}", e.name))?;
+        if json["law"] != e.name {
+            return Err(format!("{}: serialises with tag {}", e.name, json["law"]));
+        }
+        let back: Box<L> =
+            serde_json::from_value(json.clone()).map_err(|err| format!("{}: {err}", e.name))?;
+        let again = serde_json::to_value(back).map_err(|err| format!("{}: {err}", e.name))?;
+        if again != json {
+            return Err(format!("{}: {json} came back as {again}", e.name));
+        }
+        if e.summary.is_empty() {
+            return Err(format!("{}: empty summary", e.name));
+        }
+    }
+    Ok(())
 }

@@ -1,6 +1,6 @@
 //! Every registered stiffness law round-trips by name; the linear law is monotone and finite.
 
-use gear_core::catalogue::stiffness_laws;
+use gear_core::catalogue::{stiffness_laws, verify_round_trip};
 use gear_core::{Compression, PairGeometry, StiffnessLaw, WheelParameters};
 use gear_elasticity::Linear;
 use proptest::prelude::*;
@@ -26,17 +26,8 @@ fn compression(deformation: f64, rate: f64) -> Compression {
 #[test]
 fn catalogue_defaults_round_trip_by_name() {
     let entries = stiffness_laws();
-    assert!(
-        entries.iter().any(|e| e.name == "linear"),
-        "catalogue is empty or misses `linear`"
-    );
-    for e in entries {
-        let law = (e.default)();
-        let json = serde_json::to_value(&law).unwrap();
-        assert_eq!(json["law"], e.name, "{}", e.name);
-        let back: Box<dyn StiffnessLaw> = serde_json::from_value(json.clone()).unwrap();
-        assert_eq!(serde_json::to_value(&back).unwrap(), json);
-    }
+    assert!(entries.iter().any(|e| e.name == "linear"));
+    verify_round_trip(&entries).unwrap();
     let missing = serde_json::from_str::<Box<dyn StiffnessLaw>>(
         r#"{"law":"linear","stiffness_per_width":1}"#,
     )

@@ -1,10 +1,7 @@
 //! Runs every example and prints a table of what each produced (the README's main command).
 
 use clap::Parser;
-use examples::cli::ExampleArgs;
-use planar_mech::Run;
-
-type Example = fn(&ExampleArgs) -> Result<Run, Box<dyn std::error::Error>>;
+use examples::cli::{Example, ExampleArgs};
 
 fn main() -> std::process::ExitCode {
     let args = ExampleArgs::parse();
