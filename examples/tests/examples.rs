@@ -48,17 +48,7 @@ fn epicyclic_steady_state_obeys_willis_and_lossless_torques() {
     assert_relative_eq!(t_c, epicyclic::LOAD, max_relative = 1e-4);
     // The planet bearing carries the two mesh forces and the centripetal force.
     let csv = Trajectories::read(&a.out.join("epicyclic.csv")).unwrap();
-    for name in [
-        "sun.w",
-        "planet.w",
-        "carrier.w",
-        "ring.w",
-        "sun.tau",
-        "ring.tau",
-        "carrier.tau",
-        "planet.bearing.fx",
-        "planet.bearing.fy",
-    ] {
+    for name in epicyclic::CHANNELS {
         assert!(csv.signal(name).is_some(), "missing {name}");
     }
 }

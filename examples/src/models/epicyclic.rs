@@ -23,6 +23,20 @@ pub const TEETH: (u32, u32, u32) = (24, 18, 60);
 pub const SPEEDS: (f64, f64) = (10.0, -2.0);
 /// Load torque on the carrier, N·m (acting against its rotation).
 pub const LOAD: f64 = 20.0;
+/// The channels written to `epicyclic.csv`.
+pub const CHANNELS: [&str; 11] = [
+    "sun.w",
+    "planet.w",
+    "carrier.w",
+    "ring.w",
+    "sun.tau",
+    "ring.tau",
+    "carrier.tau",
+    "planet.bearing.fx",
+    "planet.bearing.fy",
+    "sun_planet.force",
+    "planet_ring.force",
+];
 
 /// Builds the model.
 pub fn model() -> Result<Model, Box<dyn std::error::Error>> {
@@ -109,20 +123,7 @@ pub fn run(args: &ExampleArgs) -> Result<Run, Box<dyn std::error::Error>> {
     run.add_channel("carrier.tau", "N.m", carrier_tau);
     run.add_channel("sun.tau", "N.m", sun_tau);
     run.add_channel("ring.tau", "N.m", ring_tau);
-    let names = [
-        "sun.w",
-        "planet.w",
-        "carrier.w",
-        "ring.w",
-        "sun.tau",
-        "ring.tau",
-        "carrier.tau",
-        "planet.bearing.fx",
-        "planet.bearing.fy",
-        "sun_planet.force",
-        "planet_ring.force",
-    ];
-    let columns: Vec<(&str, &str)> = names.iter().map(|n| (*n, *n)).collect();
+    let columns: Vec<(&str, &str)> = CHANNELS.iter().map(|n| (*n, *n)).collect();
     run.write_csv_channels(&args.out.join("epicyclic.csv"), &columns)?;
     Ok(run)
 }
