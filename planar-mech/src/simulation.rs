@@ -29,6 +29,8 @@ pub enum Method {
     Bdf,
     /// Four-stage, third-order ESDIRK (a one-step cross-check; restarts cheaply at events).
     Esdirk34,
+    /// TR-BDF2 (trapezoidal stage plus BDF2; second order, little numerical damping).
+    TrBdf2,
 }
 
 /// Options of a run.
@@ -131,6 +133,11 @@ pub fn simulate(model: Model, options: &SimulationOptions) -> Result<Run, Simula
     match options.method {
         Method::Bdf => drive(
             problem.bdf::<NalgebraLU<f64>>().map_err(solver_error)?,
+            &system,
+            options,
+        ),
+        Method::TrBdf2 => drive(
+            problem.tr_bdf2::<NalgebraLU<f64>>().map_err(solver_error)?,
             &system,
             options,
         ),

@@ -5,13 +5,13 @@ mod common;
 use approx::assert_relative_eq;
 use common::*;
 use planar_mech::{
-    simulate, AppliedTorque, BodySpec, Joint, ModelBuilder, Motion, Signal, SimulationOptions,
-    HOUSING,
+    simulate, AppliedTorque, BodySpec, Joint, Method, ModelBuilder, Motion, Signal,
+    SimulationOptions, HOUSING,
 };
 
 /// Free vibration of an undamped linear mesh: ω = √(k/m_e), m_e = J_A J_B/(J_A r_bB² + J_B r_bA²).
-#[test]
-fn natural_frequency_and_energy_conservation() {
+/// Returns (analytic period, measured period, maximum relative energy error).
+fn free_vibration(method: Method, rtol: f64, atol: f64) -> (f64, f64, f64) {
     let p = pair(20, 40, false);
     let (r_a, r_b) = (p.wheel_a.base_radius, p.wheel_b.base_radius);
     let a = p.nominal_centre_distance;
@@ -26,9 +26,9 @@ fn natural_frequency_and_energy_conservation() {
         .body(body_b)
         .element(mesh(contact(p, k, 0.0)));
     let options = SimulationOptions {
-        // At rtol 1e-9 the BDF drift is 1.1e-6 (atol 1e-14); 1e-10 keeps it at 2e-7.
-        rtol: 1e-10,
-        atol: 1e-16,
+        rtol,
+        atol,
+        method,
         ..SimulationOptions::new(100.0 * period, period / 64.0)
     };
     let run = simulate(m.build().unwrap(), &options).unwrap();
@@ -44,10 +44,9 @@ fn natural_frequency_and_energy_conservation() {
     let half_periods = (crossings.len() - 1) as f64;
     let measured = 2.0 * (crossings[crossings.len() - 1] - crossings[0]) / half_periods;
     println!(
-        "period {period:e}, measured {measured:e}, stats {}",
+        "{method:?} rtol {rtol:e}: period {period:e}, measured {measured:e}, stats {}",
         run.statistics
     );
-    assert_relative_eq!(measured, period, max_relative = 1e-4);
     let (wa, wb) = (run.channel("a.w").unwrap(), run.channel("b.w").unwrap());
     let energy: Vec<f64> = (0..t.len())
         .map(|i| 0.5 * j_a * wa[i] * wa[i] + 0.5 * j_b * wb[i] * wb[i] + 0.5 * k * xi[i] * xi[i])
@@ -57,8 +56,23 @@ fn natural_frequency_and_energy_conservation() {
         .iter()
         .map(|e| (e - e0).abs() / e0)
         .fold(0.0, f64::max);
-    let last = (energy[energy.len() - 1] - e0).abs() / e0;
-    println!("max relative energy drift {drift:e}, at the end {last:e}");
+    println!("max relative energy error {drift:e}");
+    (period, measured, drift)
+}
+
+/// TR-BDF2 barely damps: energy within 1e-6 over 100 periods at rtol 1e-9.
+#[test]
+fn natural_frequency_and_energy_conservation_tr_bdf2() {
+    let (period, measured, drift) = free_vibration(Method::TrBdf2, 1e-9, 1e-14);
+    assert_relative_eq!(measured, period, max_relative = 1e-4);
+    assert!(drift < 1e-6, "energy drift {drift}");
+}
+
+/// BDF damps numerically (1.1e-6 at rtol 1e-9); at rtol 1e-10 it conserves energy to 2e-7.
+#[test]
+fn natural_frequency_and_energy_conservation_bdf() {
+    let (period, measured, drift) = free_vibration(Method::Bdf, 1e-10, 1e-16);
+    assert_relative_eq!(measured, period, max_relative = 1e-4);
     assert!(drift < 1e-6, "energy drift {drift}");
 }
 
