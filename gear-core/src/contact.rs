@@ -130,6 +130,13 @@ where
         Ok(())
     }
 
+    /// Validates the three laws (errors name the field and the value).
+    pub fn validate(&self) -> Result<(), GearError> {
+        self.friction.validate()?;
+        self.stiffness.validate()?;
+        self.forcing.validate()
+    }
+
     /// The pair geometry.
     pub fn pair(&self) -> &PairGeometry {
         &self.pair
@@ -199,14 +206,9 @@ where
         let compression = |deformation: f64, rate: f64| Compression {
             deformation,
             rate,
-            face_width: self
-                .pair
-                .wheel_a
-                .face_width()
-                .min(self.pair.wheel_b.face_width()),
             angle_a: kin.angle_a,
             angle_b: kin.angle_b,
-            base_pitch: self.pair.base_pitch,
+            pair: self.pair.constants,
             geometry: g,
         };
         let normal_force = if self.clearance {
@@ -238,12 +240,9 @@ where
             sliding_speed: kin.sliding_speed,
             sum_velocity: kin.sum_velocity,
             power_from_a: normal_force * r_a * kin.rate_a,
-            face_width: self
-                .pair
-                .wheel_a
-                .face_width()
-                .min(self.pair.wheel_b.face_width()),
-            ratio: self.pair.ratio(),
+            speed_a: kin.rate_a,
+            speed_b: kin.rate_b,
+            pair: self.pair.constants,
             geometry: g,
         };
         let friction_force = if kin.sliding_speed == 0.0 {

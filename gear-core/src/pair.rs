@@ -50,6 +50,32 @@ impl PairKind {
     }
 }
 
+/// The pair's parameter-only numbers that laws need, in one small copyable value.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PairConstants {
+    /// Teeth of wheel A, z_A.
+    pub teeth_a: f64,
+    /// Teeth of wheel B, z_B (positive, also for a ring).
+    pub teeth_b: f64,
+    /// Base radius of wheel A, r_bA, m.
+    pub base_radius_a: f64,
+    /// Base radius of wheel B, r_bB, m.
+    pub base_radius_b: f64,
+    /// Transverse base pitch p_b, m.
+    pub base_pitch: f64,
+    /// Effective face width b = min(b_A, b_B), m.
+    pub face_width: f64,
+    /// +1 external pair, −1 internal pair.
+    pub kind_sign: f64,
+}
+
+impl PairConstants {
+    /// Ratio u = z_B / z_A.
+    pub fn ratio(&self) -> f64 {
+        self.teeth_b / self.teeth_a
+    }
+}
+
 /// Parameter-only geometry of a pair: everything that does not depend on the centre distance.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PairGeometry {
@@ -67,6 +93,8 @@ pub struct PairGeometry {
     pub nominal_pressure_angle: f64,
     /// Nominal (backlash-free) centre distance a₀ from the profile shifts, m.
     pub nominal_centre_distance: f64,
+    /// The numbers laws need (teeth, base radii, base pitch, face width, kind).
+    pub constants: PairConstants,
 }
 
 impl PairGeometry {
@@ -120,8 +148,18 @@ impl PairGeometry {
         let nominal_pressure_angle = inverse_involute(inv_w0);
         let base_radius_sum = wheel_b.base_radius + k * wheel_a.base_radius;
         let nominal_centre_distance = base_radius_sum / nominal_pressure_angle.cos();
+        let constants = PairConstants {
+            teeth_a: wheel_a.teeth(),
+            teeth_b: wheel_b.teeth(),
+            base_radius_a: wheel_a.base_radius,
+            base_radius_b: wheel_b.base_radius,
+            base_pitch: wheel_a.base_pitch,
+            face_width: wheel_a.face_width().min(wheel_b.face_width()),
+            kind_sign: k,
+        };
         Ok(Self {
             base_pitch: wheel_a.base_pitch,
+            constants,
             wheel_a,
             wheel_b,
             kind,

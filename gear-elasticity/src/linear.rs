@@ -23,10 +23,12 @@ pub struct Linear {
 impl Linear {
     /// Validated law from SI values (N/m², N·s/m²).
     pub fn new(stiffness_per_width: f64, damping_per_width: f64) -> Result<Self, GearError> {
-        Ok(Self {
-            stiffness_per_width: require_non_negative("stiffness_per_width", stiffness_per_width)?,
-            damping_per_width: require_non_negative("damping_per_width", damping_per_width)?,
-        })
+        let law = Self {
+            stiffness_per_width,
+            damping_per_width,
+        };
+        law.validate()?;
+        Ok(law)
     }
 
     /// Validated law from values per millimetre of face width (N/m/mm, N·s/m/mm).
@@ -59,9 +61,15 @@ impl Default for Linear {
 impl StiffnessLaw for Linear {
     fn force(&self, c: &Compression) -> StiffnessParts {
         StiffnessParts {
-            elastic: self.stiffness(c.face_width) * c.deformation,
-            damping: self.damping(c.face_width) * c.rate,
+            elastic: self.stiffness(c.pair.face_width) * c.deformation,
+            damping: self.damping(c.pair.face_width) * c.rate,
         }
+    }
+
+    fn validate(&self) -> Result<(), GearError> {
+        require_non_negative("stiffness_per_width", self.stiffness_per_width)?;
+        require_non_negative("damping_per_width", self.damping_per_width)?;
+        Ok(())
     }
 }
 

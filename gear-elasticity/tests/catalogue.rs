@@ -13,10 +13,9 @@ fn compression(deformation: f64, rate: f64) -> Compression {
     Compression {
         deformation,
         rate,
-        face_width: 0.02,
         angle_a: 0.0,
         angle_b: 0.0,
-        base_pitch: pair.base_pitch,
+        pair: pair.constants,
         geometry: pair
             .at_centre_distance(pair.nominal_centre_distance)
             .unwrap(),

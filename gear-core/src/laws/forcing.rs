@@ -4,6 +4,8 @@ use std::fmt::Debug;
 
 use dyn_clone::DynClone;
 
+use crate::error::GearError;
+
 /// Value and partial derivatives of a forcing distance Δ_AB,0(φ_A, φ_B).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct ForcingValue {
@@ -21,6 +23,11 @@ pub struct ForcingValue {
 pub trait ForcingError: DynClone + Debug + Send + Sync {
     /// Δ_AB,0 and its partial derivatives at wheel angles φ_A − θ and φ_B − θ (rad).
     fn evaluate(&self, angle_a: f64, angle_b: f64) -> ForcingValue;
+
+    /// Checks the parameters; errors name the field and the value.
+    fn validate(&self) -> Result<(), GearError> {
+        Ok(())
+    }
 }
 
 dyn_clone::clone_trait_object!(ForcingError);

@@ -4,7 +4,8 @@ use std::fmt::Debug;
 
 use dyn_clone::DynClone;
 
-use crate::pair::MeshGeometry;
+use crate::error::GearError;
+use crate::pair::{MeshGeometry, PairConstants};
 
 /// What a friction law may use: the mesh's loads, speeds and working geometry (SI units).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -19,10 +20,12 @@ pub struct MeshState {
     pub sum_velocity: f64,
     /// Power flowing from wheel A into the mesh, −τ_A,n (ω_A − θ̇), W (positive: A drives).
     pub power_from_a: f64,
-    /// Face width b, m.
-    pub face_width: f64,
-    /// Ratio u = z_B / z_A.
-    pub ratio: f64,
+    /// Speed of wheel A relative to the centre line, ω_A − θ̇, rad/s.
+    pub speed_a: f64,
+    /// Speed of wheel B relative to the centre line, ω_B − θ̇, rad/s.
+    pub speed_b: f64,
+    /// Teeth, base radii, base pitch, face width of the pair.
+    pub pair: PairConstants,
     /// Working geometry at the current centre distance (H_V, ρ_redC, ε, …).
     pub geometry: MeshGeometry,
 }
@@ -36,6 +39,11 @@ pub struct MeshState {
 pub trait FrictionLaw: DynClone + Debug + Send + Sync {
     /// Magnitude of the friction force F_t ≥ 0 (N) while the mesh slides.
     fn sliding_force(&self, mesh: &MeshState) -> f64;
+
+    /// Checks the parameters; errors name the field and the value.
+    fn validate(&self) -> Result<(), GearError> {
+        Ok(())
+    }
 }
 
 dyn_clone::clone_trait_object!(FrictionLaw);

@@ -4,7 +4,8 @@ use std::fmt::Debug;
 
 use dyn_clone::DynClone;
 
-use crate::pair::MeshGeometry;
+use crate::error::GearError;
+use crate::pair::{MeshGeometry, PairConstants};
 
 /// The compression of the loaded flank pair and where the wheels are in the mesh cycle.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -13,14 +14,13 @@ pub struct Compression {
     pub deformation: f64,
     /// Its rate dδ/dt, m/s.
     pub rate: f64,
-    /// Face width b, m.
-    pub face_width: f64,
-    /// Angle of wheel A relative to the centre line, φ_A − θ, rad.
+    /// Angle of wheel A relative to the centre line, φ_A − θ, rad (position in the mesh
+    /// cycle: z_A (φ_A − θ)/2π teeth have passed since assembly).
     pub angle_a: f64,
     /// Angle of wheel B relative to the centre line, φ_B − θ, rad.
     pub angle_b: f64,
-    /// Transverse base pitch p_b, m.
-    pub base_pitch: f64,
+    /// Teeth, base radii, base pitch, face width of the pair.
+    pub pair: PairConstants,
     /// Working geometry at the current centre distance.
     pub geometry: MeshGeometry,
 }
@@ -43,6 +43,12 @@ pub struct StiffnessParts {
 pub trait StiffnessLaw: DynClone + Debug + Send + Sync {
     /// Elastic and damping parts of the normal force at compression `c.deformation` ≥ 0.
     fn force(&self, c: &Compression) -> StiffnessParts;
+
+    /// Checks the parameters (a law read from a file has not been through a constructor);
+    /// errors name the field and the value.
+    fn validate(&self) -> Result<(), GearError> {
+        Ok(())
+    }
 }
 
 dyn_clone::clone_trait_object!(StiffnessLaw);

@@ -80,6 +80,7 @@ where
     }
 
     fn bind(&mut self, bodies: &BodyTable) -> Result<(), ModelError> {
+        self.contact.validate().map_err(|e| self.gear_error(e))?;
         self.anchors = [
             bodies.resolve(&self.name, &self.wheels[0])?,
             bodies.resolve(&self.name, &self.wheels[1])?,
