@@ -184,7 +184,9 @@ where
         b: &WheelState,
     ) -> Result<(MeshKinematics, f64), GearError> {
         let kin = MeshKinematics::new(&self.pair, a, b, self.assembly_offset)?;
-        let f = self.forcing.evaluate(kin.angle_a, kin.angle_b);
+        let f = self
+            .forcing
+            .evaluate(kin.angle_a, kin.angle_b, &self.pair.constants);
         Ok((kin, f.distance))
     }
 
@@ -198,7 +200,9 @@ where
     ) -> Result<MeshEvaluation, GearError> {
         let mut kin = MeshKinematics::new(&self.pair, a, b, self.assembly_offset)?;
         let g = kin.geometry;
-        let forcing = self.forcing.evaluate(kin.angle_a, kin.angle_b);
+        let forcing = self
+            .forcing
+            .evaluate(kin.angle_a, kin.angle_b, &self.pair.constants);
         kin.transmission += forcing.distance;
         kin.transmission_rate += forcing.d_angle_a * kin.rate_a + forcing.d_angle_b * kin.rate_b;
         let (xi, xi_rate) = (kin.transmission, kin.transmission_rate);
@@ -310,7 +314,7 @@ mod tests {
     struct Wobble;
     #[typetag::serde(name = "test_wobble")]
     impl ForcingError for Wobble {
-        fn evaluate(&self, a: f64, _b: f64) -> ForcingValue {
+        fn evaluate(&self, a: f64, _b: f64, _pair: &crate::PairConstants) -> ForcingValue {
             ForcingValue {
                 distance: 1e-5 * a.sin(),
                 d_angle_a: 1e-5 * a.cos(),
@@ -323,7 +327,7 @@ mod tests {
     struct Perfect;
     #[typetag::serde(name = "test_perfect")]
     impl ForcingError for Perfect {
-        fn evaluate(&self, _a: f64, _b: f64) -> ForcingValue {
+        fn evaluate(&self, _a: f64, _b: f64, _pair: &crate::PairConstants) -> ForcingValue {
             ForcingValue::default()
         }
     }

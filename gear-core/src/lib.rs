@@ -41,7 +41,7 @@ pub use kinematics::{MeshKinematics, WheelState};
 pub use laws::{
     Compression, ForcingError, ForcingValue, FrictionLaw, MeshState, StiffnessLaw, StiffnessParts,
 };
-pub use pair::{inverse_involute, involute, MeshGeometry, PairGeometry, PairKind};
+pub use pair::{inverse_involute, involute, MeshGeometry, PairConstants, PairGeometry, PairKind};
 pub use wheel::{Toothing, Wheel, WheelParameters};
 
 /// Re-exported so law crates can register catalogue entries without naming the dependency.

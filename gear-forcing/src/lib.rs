@@ -10,10 +10,12 @@
 //! ## Example
 //!
 //! ```
-//! use gear_core::ForcingError;
+//! use gear_core::{ForcingError, PairGeometry, WheelParameters};
 //! use gear_forcing::NoError;
 //!
-//! let v = NoError.evaluate(1.0, 2.0);
+//! let w = WheelParameters::external(20, 2e-3, 0.349, 0.02).build("w").unwrap();
+//! let pair = PairGeometry::new(w.clone(), w).unwrap();
+//! let v = NoError.evaluate(1.0, 2.0, &pair.constants);
 //! assert_eq!(v.distance, 0.0);
 //! ```
 #![deny(missing_docs)]

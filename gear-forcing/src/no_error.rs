@@ -1,7 +1,7 @@
 //! The perfect mesh without forcing error.
 
 use gear_core::catalogue::ForcingErrorEntry;
-use gear_core::{ForcingError, ForcingValue};
+use gear_core::{ForcingError, ForcingValue, PairConstants};
 use serde::{Deserialize, Serialize};
 
 /// No forcing error: Δ_AB,0 = 0 and both partial derivatives zero.
@@ -10,7 +10,7 @@ pub struct NoError;
 
 #[typetag::serde(name = "none")]
 impl ForcingError for NoError {
-    fn evaluate(&self, _angle_a: f64, _angle_b: f64) -> ForcingValue {
+    fn evaluate(&self, _angle_a: f64, _angle_b: f64, _pair: &PairConstants) -> ForcingValue {
         ForcingValue::default()
     }
 }

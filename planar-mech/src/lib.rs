@@ -21,7 +21,7 @@
 //! # #[derive(Debug, Clone, serde::Serialize, serde::Deserialize)] struct Spring;
 //! # #[typetag::serde] impl StiffnessLaw for Spring { fn force(&self, c: &Compression) -> StiffnessParts { StiffnessParts { elastic: 1e8 * c.deformation, damping: 1e4 * c.rate } } }
 //! # #[derive(Debug, Clone, serde::Serialize, serde::Deserialize)] struct Perfect;
-//! # #[typetag::serde] impl ForcingError for Perfect { fn evaluate(&self, _: f64, _: f64) -> ForcingValue { ForcingValue::default() } }
+//! # #[typetag::serde] impl ForcingError for Perfect { fn evaluate(&self, _: f64, _: f64, _: &gear_core::PairConstants) -> ForcingValue { ForcingValue::default() } }
 //!
 //! let deg20 = 20f64.to_radians();
 //! let pinion = WheelParameters::external(20, 2e-3, deg20, 0.02).build("pinion")?;
