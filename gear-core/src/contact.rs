@@ -43,6 +43,21 @@ impl FlankMode {
     }
 }
 
+/// How the tooth friction acts at this instant (the friction state of the mesh element).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub enum FrictionMode {
+    /// Friction with the sign of the sliding speed (event-free laws; zero at zero speed).
+    #[default]
+    Slip,
+    /// Sliding forwards (ω_A − ω_B > 0): the law's sliding force, opposing forward motion.
+    Forward,
+    /// Sliding backwards (ω_A − ω_B < 0).
+    Backward,
+    /// Stuck: the friction moment M (N·m) is the constraint moment holding ω_A − ω_B, acting
+    /// −M on wheel A and +M on wheel B (positive M resists forward motion).
+    Stuck(f64),
+}
+
 /// Everything the contact computes at one instant.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MeshEvaluation {
@@ -54,14 +69,18 @@ pub struct MeshEvaluation {
     pub clearance: f64,
     /// Signed normal force F, N: positive on the drive flank, negative on the coast flank.
     pub normal_force: f64,
-    /// Signed friction force F_t, N, with the sign of the sliding speed.
+    /// Signed friction force F_t, N (positive resists forward relative motion ω_A − ω_B > 0).
     pub friction_force: f64,
+    /// The state the friction law saw (forces, speeds, geometry).
+    pub mesh: MeshState,
     /// Force and torque on wheel A.
     pub wheel_a: Wrench,
     /// Force and torque on wheel B.
     pub wheel_b: Wrench,
     /// Friction loss power F_t v_g ≥ 0, W.
     pub loss_power: f64,
+    /// Power dissipated by the mesh damping, (F_n − F_elastic) dδ/dt, W.
+    pub damping_power: f64,
 }
 
 impl MeshEvaluation {
@@ -190,13 +209,25 @@ where
         Ok((kin, f.distance))
     }
 
+    /// The largest friction force (N) the stuck mesh holds against motion in `direction`;
+    /// `None` when the friction law has no stiction.
+    pub fn static_force(&self, eval: &MeshEvaluation, direction: f64) -> Option<f64> {
+        self.friction.static_force(&eval.mesh, direction)
+    }
+
+    /// Whether the friction law has stiction (runs the Forward / Stuck / Backward machine).
+    pub fn has_stiction(&self, eval: &MeshEvaluation) -> bool {
+        self.static_force(eval, 1.0).is_some()
+    }
+
     /// Forces, torques and mesh quantities at one instant; `mode` is the flank mode of a
-    /// contact with clearance (ignored without clearance).
+    /// contact with clearance (ignored without clearance), `friction` the friction state.
     pub fn evaluate(
         &self,
         a: &WheelState,
         b: &WheelState,
         mode: FlankMode,
+        friction: FrictionMode,
     ) -> Result<MeshEvaluation, GearError> {
         let mut kin = MeshKinematics::new(&self.pair, a, b, self.assembly_offset)?;
         let g = kin.geometry;
@@ -215,7 +246,8 @@ where
             pair: self.pair.constants,
             geometry: g,
         };
-        let normal_force = if self.clearance {
+        // (F, dissipated power (F_n − F_elastic) dδ/dt of the damping).
+        let (normal_force, damping_power) = if self.clearance {
             // Dead zone ±h in front of the law; damping never pulls (MSL ElastoBacklash).
             let sign = match mode {
                 FlankMode::Separated => 0.0,
@@ -224,36 +256,50 @@ where
             };
             let delta = sign * xi - clearance;
             if sign == 0.0 || delta <= 0.0 {
-                0.0
+                (0.0, 0.0)
             } else {
                 let rate = sign * xi_rate - g.clearance_slope * kin.centre_distance_rate;
                 let parts = self.stiffness.force(&compression(delta, rate));
-                sign * (parts.elastic + parts.damping.min(parts.elastic)).max(0.0)
+                let f = (parts.elastic + parts.damping.min(parts.elastic)).max(0.0);
+                (sign * f, (f - parts.elastic) * rate)
             }
         } else {
             // Both flanks in contact: a spring-damper through zero along the loaded flank.
             let sign = if xi >= 0.0 { 1.0 } else { -1.0 };
-            let parts = self.stiffness.force(&compression(xi.abs(), sign * xi_rate));
-            sign * (parts.elastic + parts.damping)
+            let rate = sign * xi_rate;
+            let parts = self.stiffness.force(&compression(xi.abs(), rate));
+            (sign * (parts.elastic + parts.damping), parts.damping * rate)
         };
         let r_a = self.pair.wheel_a.base_radius + forcing.d_angle_a;
         let r_b = self.pair.kind.sign() * self.pair.wheel_b.base_radius + forcing.d_angle_b;
         let state = MeshState {
+            flank_force: normal_force,
             normal_force: normal_force.abs(),
             pitch_line_speed: kin.pitch_line_speed,
             sliding_speed: kin.sliding_speed,
+            direction: match friction {
+                FrictionMode::Forward => 1.0,
+                FrictionMode::Backward => -1.0,
+                _ if kin.sliding_speed < 0.0 => -1.0,
+                _ => 1.0,
+            },
             sum_velocity: kin.sum_velocity,
-            power_from_a: normal_force * r_a * kin.rate_a,
             speed_a: kin.rate_a,
             speed_b: kin.rate_b,
             pair: self.pair.constants,
             geometry: g,
         };
-        let friction_force = if kin.sliding_speed == 0.0 {
-            0.0
-        } else {
-            self.friction.sliding_force(&state) * kin.sliding_speed.signum()
+        let lever = g.friction_lever;
+        let friction_moment = match friction {
+            FrictionMode::Slip if kin.sliding_speed == 0.0 => 0.0,
+            FrictionMode::Slip => {
+                self.friction.sliding_force(&state) * kin.sliding_speed.signum() * lever
+            }
+            FrictionMode::Forward => self.friction.sliding_force(&state) * lever,
+            FrictionMode::Backward => -self.friction.sliding_force(&state) * lever,
+            FrictionMode::Stuck(moment) => moment,
         };
+        let friction_force = friction_moment / lever;
         let (e, distance) = (kin.centre_line, g.centre_distance);
         let normal = Vector2::new(-e.y, e.x);
         let k = self.pair.kind.sign();
@@ -262,12 +308,12 @@ where
         let d_sum = forcing.d_angle_a + forcing.d_angle_b;
         let force_b = normal * (normal_force * (k * cos_w + d_sum / distance))
             + e * (normal_force.abs() * k * sin_w);
-        let friction_moment = friction_force * g.friction_lever;
         Ok(MeshEvaluation {
             forcing_distance: forcing.distance,
             clearance,
             normal_force,
             friction_force,
+            mesh: state,
             wheel_a: Wrench {
                 force: -force_b,
                 torque: -normal_force * r_a - friction_moment,
@@ -277,6 +323,7 @@ where
                 torque: -normal_force * r_b + friction_moment,
             },
             loss_power: friction_force * kin.sliding_speed,
+            damping_power,
             kinematics: kin,
         })
     }
@@ -288,6 +335,9 @@ mod tests {
     use crate::laws::{ForcingValue, StiffnessParts};
     use crate::wheel::WheelParameters;
     use crate::{Compression, MeshState};
+
+    const DRIVE: FlankMode = FlankMode::Drive;
+    const SLIP: FrictionMode = FrictionMode::Slip;
     use approx::assert_relative_eq;
     use serde::{Deserialize, Serialize};
 
@@ -398,7 +448,7 @@ mod tests {
             let (ra, rb) = placed(a0, 0.0, 0.0, 0.0, internal);
             c.assemble_at(&ra, &rb).unwrap();
             let (wa, wb) = placed(a0, 2.5, 0.31, -0.12, internal);
-            let e = c.evaluate(&wa, &wb, FlankMode::Drive).unwrap();
+            let e = c.evaluate(&wa, &wb, DRIVE, SLIP).unwrap();
             assert!(e.normal_force.abs() > 0.0 && e.friction_force.abs() > 0.0);
             assert_relative_eq!(
                 (e.wheel_a.force + e.wheel_b.force).norm(),
@@ -427,10 +477,10 @@ mod tests {
             c.assemble_at(&ra, &rb).unwrap();
             let (wa, wb) = placed(a0, 0.7, 0.02, 0.01, internal);
             let energy = |a: &WheelState, b: &WheelState| {
-                let e = c.evaluate(a, b, FlankMode::Drive).unwrap();
+                let e = c.evaluate(a, b, DRIVE, SLIP).unwrap();
                 0.5 * e.normal_force * e.normal_force / 1e8
             };
-            let e = c.evaluate(&wa, &wb, FlankMode::Drive).unwrap();
+            let e = c.evaluate(&wa, &wb, DRIVE, SLIP).unwrap();
             let h = 1e-9;
             let grad = |f: &dyn Fn(f64) -> f64| (f(h) - f(-h)) / (2.0 * h);
             let d_phi_a = grad(&|d| {
@@ -495,7 +545,7 @@ mod tests {
                 c.assemble_at(&ra, &rb).unwrap();
                 // Turn A well into B so the drive flank is loaded despite the opened gap.
                 let (wa, wb) = placed(a, 0.0, 0.05, 0.0, internal);
-                let e = c.evaluate(&wa, &wb, FlankMode::Drive).unwrap();
+                let e = c.evaluate(&wa, &wb, DRIVE, SLIP).unwrap();
                 let k = if internal { -1.0 } else { 1.0 };
                 let expect = ((p.wheel_b.base_radius + k * p.wheel_a.base_radius) / a).acos();
                 let line = e.line_of_action();
@@ -517,7 +567,7 @@ mod tests {
         let (ra, rb) = placed(a0, 0.0, 0.0, 0.0, false);
         c.assemble_at(&ra, &rb).unwrap();
         let (wa, wb) = placed(a0, 0.0, 1e-4, 0.0, false);
-        let e = c.evaluate(&wa, &wb, FlankMode::Drive).unwrap();
+        let e = c.evaluate(&wa, &wb, DRIVE, SLIP).unwrap();
         let friction_power = -e.friction_force
             * e.kinematics.geometry.friction_lever
             * (wa.angular_velocity - wb.angular_velocity);

@@ -35,11 +35,12 @@ pub mod laws;
 mod pair;
 mod wheel;
 
-pub use contact::{FlankMode, GearContact, MeshEvaluation, Wrench};
+pub use contact::{FlankMode, FrictionMode, GearContact, MeshEvaluation, Wrench};
 pub use error::{require_finite, require_non_negative, require_positive, GearError};
 pub use kinematics::{MeshKinematics, WheelState};
 pub use laws::{
-    Compression, ForcingError, ForcingValue, FrictionLaw, MeshState, StiffnessLaw, StiffnessParts,
+    Compression, DrivingWheel, ForcingError, ForcingValue, FrictionLaw, MeshState, StiffnessLaw,
+    StiffnessParts,
 };
 pub use pair::{inverse_involute, involute, MeshGeometry, PairConstants, PairGeometry, PairKind};
 pub use wheel::{Toothing, Wheel, WheelParameters};

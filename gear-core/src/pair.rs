@@ -67,6 +67,8 @@ pub struct PairConstants {
     pub face_width: f64,
     /// +1 external pair, −1 internal pair.
     pub kind_sign: f64,
+    /// Nominal (reference) pressure angle α, rad.
+    pub pressure_angle: f64,
 }
 
 impl PairConstants {
@@ -156,6 +158,7 @@ impl PairGeometry {
             base_pitch: wheel_a.base_pitch,
             face_width: wheel_a.face_width().min(wheel_b.face_width()),
             kind_sign: k,
+            pressure_angle: alpha,
         };
         Ok(Self {
             base_pitch: wheel_a.base_pitch,

@@ -56,7 +56,7 @@ mod tree;
 pub use body::{BodySpec, Joint, Motion, HOUSING};
 pub use elements::{
     AppliedForce, AppliedTorque, ChannelSpec, ElementContext, ForceElement, GearMesh, Loads,
-    RotationalSpringDamper, TranslationalSpringDamper,
+    RotationalSpringDamper, SlipState, StickSlip, TranslationalSpringDamper,
 };
 pub use error::{ElementError, ModelError, SimulationError};
 pub use model::{Model, ModelBuilder};

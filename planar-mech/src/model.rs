@@ -86,10 +86,12 @@ impl ModelBuilder {
             ElementContext {
                 time: 0.0,
                 kinematics: &reference,
+                lock_moment: 0.0,
             },
             ElementContext {
                 time: 0.0,
                 kinematics: &initial,
+                lock_moment: 0.0,
             },
         );
         for e in elements.iter_mut() {

@@ -112,6 +112,12 @@ pub fn simulate(model: Model, options: &SimulationOptions) -> Result<Run, Simula
         let s = system.borrow();
         (s.state_count(), s.initial_state(), s.guard_count())
     };
+    // Consistent initial modes (a mesh at rest may be stuck, or slide at once).
+    let x0 = {
+        let mut x0 = x0;
+        system.borrow_mut().update_modes(0.0, &mut x0);
+        x0
+    };
     let solver_error = |e: diffsol::error::DiffsolError| SimulationError::Solver {
         time: 0.0,
         cause: e.to_string(),
@@ -227,9 +233,9 @@ where
                     solver
                         .state_mut_back(t_root)
                         .map_err(|e| fail(system, t_root, e.to_string()))?;
-                    let y = solver.state().y.clone_as_vec();
+                    let mut y = solver.state().y.clone_as_vec();
                     recorder.sample(system, t_root, &y);
-                    let changed = system.borrow_mut().update_modes(t_root, &y);
+                    let changed = system.borrow_mut().update_modes(t_root, &mut y);
                     for (element, mode) in changed {
                         events_per_element[element] += 1;
                         let name = system.borrow().model.elements[element].name().to_string();
@@ -382,11 +388,12 @@ impl Recorder {
                 ]);
             }
         }
-        let ctx = ElementContext {
-            time: t,
-            kinematics: &s.kin,
-        };
-        for e in &s.model.elements {
+        for (e, &lock_moment) in s.model.elements.iter().zip(&s.lock_moments) {
+            let ctx = ElementContext {
+                time: t,
+                kinematics: &s.kin,
+                lock_moment,
+            };
             e.record(&ctx, &mut self.row);
         }
         self.run.push_row(t, &self.row);

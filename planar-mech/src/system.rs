@@ -6,7 +6,7 @@ use nalgebra::{Cholesky, DMatrix, DVector, Vector2};
 use crate::body::Motion;
 use crate::elements::{ElementContext, Loads};
 use crate::model::Model;
-use crate::tree::Kinematics;
+use crate::tree::{Anchor, Kinematics};
 
 /// The first failure of an element inside the right-hand side.
 #[derive(Debug, Clone)]
@@ -43,6 +43,16 @@ pub struct Dynamics {
     jvp_shifted: Vec<f64>,
     jvp_result: Vec<f64>,
     jvp_time: f64,
+    prescribed_accel: Vec<f64>,
+    lock_rows: DMatrix<f64>,
+    lock_bias: Vec<f64>,
+    lock_prescribed_rate: Vec<f64>,
+    lock_owner: Vec<usize>,
+    lock_count: usize,
+    lock_solutions: DMatrix<f64>,
+    schur: Vec<DMatrix<f64>>,
+    schur_rhs: Vec<DVector<f64>>,
+    pub(crate) lock_moments: Vec<f64>,
     pub(crate) failure: Option<Failure>,
     pub(crate) counters: Counters,
 }
@@ -51,7 +61,18 @@ impl Dynamics {
     /// Work space for `model`.
     pub fn new(model: Model) -> Self {
         let n = model.tree.dof_count;
+        let max_locks = model.elements.iter().filter(|e| e.can_lock()).count();
         Self {
+            prescribed_accel: vec![0.0; n],
+            lock_rows: DMatrix::zeros(max_locks, n),
+            lock_bias: vec![0.0; max_locks],
+            lock_prescribed_rate: vec![0.0; max_locks],
+            lock_owner: vec![0; max_locks],
+            lock_count: 0,
+            lock_solutions: DMatrix::zeros(n, max_locks),
+            schur: (0..=max_locks).map(|m| DMatrix::zeros(m, m)).collect(),
+            schur_rhs: (0..=max_locks).map(DVector::zeros).collect(),
+            lock_moments: vec![0.0; model.elements.len()],
             kin: model.tree.kinematics(),
             loads: Loads::new(model.tree.bodies.len()),
             q: vec![0.0; n],
@@ -116,6 +137,7 @@ impl Dynamics {
         let ctx = ElementContext {
             time: t,
             kinematics: &self.kin,
+            lock_moment: 0.0,
         };
         for e in &self.model.elements {
             if let Err(err) = e.apply(&ctx, &mut self.loads) {
@@ -131,9 +153,9 @@ impl Dynamics {
         }
     }
 
-    /// dx/dt = (u, u̇) at time `t` (s) and state `x` = (q, u); `dx` has the state's length.
-    pub fn derivative(&mut self, t: f64, x: &[f64], dx: &mut [f64]) {
-        self.counters.rhs += 1;
+    /// Solves the equations of motion at (t, x): u̇ into `accel`, the lock moments of stuck
+    /// elements into `lock_moments` (no allocation).
+    fn solve(&mut self, t: f64, x: &[f64]) {
         let n = self.model.tree.dof_count;
         self.update_kinematics(t, x);
         self.apply_elements(t);
@@ -151,6 +173,7 @@ impl Dynamics {
                 Motion::Speed { signal } => signal.derivative(t),
                 Motion::Acceleration { signal } => signal.value(t),
             };
+            self.prescribed_accel[k] = a;
             for (i, f) in forces.iter_mut().enumerate() {
                 *f -= self.mass[(i, k)] * a;
                 self.mass[(i, k)] = 0.0;
@@ -159,21 +182,157 @@ impl Dynamics {
             self.mass[(k, k)] = 1.0;
             forces[k] = a;
         }
+        self.gather_locks();
+        self.lock_moments.fill(0.0);
         let mut factor = std::mem::take(&mut self.factor);
         factor.copy_from(&self.mass);
-        match Cholesky::new(factor) {
-            Some(chol) => {
-                chol.solve_mut(&mut self.accel);
-                self.factor = chol.unpack();
+        let Some(chol) = Cholesky::new(factor) else {
+            // Not positive definite (cannot happen for a validated tree): poison the step.
+            self.factor = DMatrix::zeros(n, n);
+            self.accel.fill(f64::NAN);
+            return;
+        };
+        chol.solve_mut(&mut self.accel);
+        let m = self.lock_count;
+        if m > 0 {
+            // Y = M⁻¹ Gᵀ, then (G Y) λ = −(c + G u̇₀), u̇ = u̇₀ + Y λ.
+            for j in 0..m {
+                for k in 0..n {
+                    self.lock_solutions[(k, j)] = self.lock_rows[(j, k)];
+                }
             }
-            None => {
-                // Not positive definite (cannot happen for a validated tree): poison the step.
-                self.factor = DMatrix::zeros(n, n);
-                self.accel.fill(f64::NAN);
+            chol.solve_mut(&mut self.lock_solutions.columns_mut(0, m));
+            let mut rhs = std::mem::take(&mut self.schur_rhs[m]);
+            for j in 0..m {
+                let g_u = (0..n)
+                    .map(|k| self.lock_rows[(j, k)] * self.accel[k])
+                    .sum::<f64>();
+                rhs[j] = -(self.lock_bias[j] + g_u);
+            }
+            self.schur_solve(&mut rhs);
+            for j in 0..m {
+                for k in 0..n {
+                    self.accel[k] += self.lock_solutions[(k, j)] * rhs[j];
+                }
+                // Generalised force Gᵀλ: +λ on anchor a, −λ on b; the element's moment is −λ.
+                self.lock_moments[self.lock_owner[j]] = -rhs[j];
+            }
+            self.schur_rhs[m] = rhs;
+        }
+        self.factor = chol.unpack();
+    }
+
+    /// Rows G (relative angular rate of each active lock), the bias c_θa − c_θb (with the
+    /// prescribed accelerations moved into it) and the prescribed part of G u.
+    fn gather_locks(&mut self) {
+        let n = self.model.tree.dof_count;
+        let mut m = 0;
+        for (i, e) in self.model.elements.iter().enumerate() {
+            let Some((a, b)) = e.lock() else { continue };
+            let (mut bias, mut prescribed_rate) = (0.0, 0.0);
+            for k in 0..n {
+                let row = |anchor: Anchor| match anchor {
+                    Anchor::Housing => 0.0,
+                    Anchor::Body(i) => self.kin.jacobian[(3 * i + 2, k)],
+                };
+                let g = row(a) - row(b);
+                if matches!(self.model.tree.motions[k], Motion::Free) {
+                    self.lock_rows[(m, k)] = g;
+                } else {
+                    self.lock_rows[(m, k)] = 0.0;
+                    bias += g * self.prescribed_accel[k];
+                    prescribed_rate += g * self.u[k];
+                }
+            }
+            let c = |anchor: Anchor| match anchor {
+                Anchor::Housing => 0.0,
+                Anchor::Body(i) => self.kin.bias[i].z,
+            };
+            self.lock_bias[m] = bias + c(a) - c(b);
+            self.lock_prescribed_rate[m] = prescribed_rate;
+            self.lock_owner[m] = i;
+            m += 1;
+        }
+        self.lock_count = m;
+    }
+
+    /// Solves (G Y) z = rhs in place for the active locks. A lock that cannot act (it only
+    /// involves prescribed coordinates) gets z = 0; dependent locks (a closed loop of stuck
+    /// elements) make G Y singular and are regularised.
+    fn schur_solve(&mut self, rhs: &mut DVector<f64>) {
+        let m = self.lock_count;
+        for regularisation in [0.0, 1e-9] {
+            let mut s = std::mem::take(&mut self.schur[m]);
+            self.fill_schur(&mut s, rhs, regularisation);
+            match Cholesky::new(s) {
+                Some(chol) => {
+                    chol.solve_mut(rhs);
+                    self.schur[m] = chol.unpack();
+                    return;
+                }
+                None => self.schur[m] = DMatrix::zeros(m, m),
             }
         }
+        rhs.fill(f64::NAN);
+    }
+
+    /// S = G Y (+ regularisation × max diag on the diagonal); inert locks get an identity row.
+    fn fill_schur(&self, s: &mut DMatrix<f64>, rhs: &mut DVector<f64>, regularisation: f64) {
+        let (m, n) = (self.lock_count, self.model.tree.dof_count);
+        for i in 0..m {
+            for j in 0..m {
+                s[(i, j)] = (0..n)
+                    .map(|k| self.lock_rows[(i, k)] * self.lock_solutions[(k, j)])
+                    .sum();
+            }
+        }
+        let scale = (0..m).map(|i| s[(i, i)]).fold(0.0, f64::max);
+        for i in 0..m {
+            if s[(i, i)] <= 1e-14 * scale || scale == 0.0 {
+                s.row_mut(i).fill(0.0);
+                s.column_mut(i).fill(0.0);
+                s[(i, i)] = 1.0;
+                rhs[i] = 0.0;
+            } else {
+                s[(i, i)] += regularisation * scale;
+            }
+        }
+    }
+
+    /// dx/dt = (u, u̇) at time `t` (s) and state `x` = (q, u); `dx` has the state's length.
+    pub fn derivative(&mut self, t: f64, x: &[f64], dx: &mut [f64]) {
+        self.counters.rhs += 1;
+        let n = self.model.tree.dof_count;
+        self.solve(t, x);
         dx[..n].copy_from_slice(&self.u);
         dx[n..2 * n].copy_from_slice(self.accel.as_slice());
+    }
+
+    /// Makes every active lock's relative rate exactly zero by the smallest mass-weighted
+    /// change of the free rates (a tiny impulse), as a stuck element demands after an event.
+    pub(crate) fn pin_locks(&mut self, t: f64, x: &mut [f64]) {
+        let n = self.model.tree.dof_count;
+        self.solve(t, x);
+        let m = self.lock_count;
+        if m == 0 {
+            return;
+        }
+        let mut r = std::mem::take(&mut self.schur_rhs[m]);
+        for j in 0..m {
+            r[j] = (0..n)
+                .map(|k| self.lock_rows[(j, k)] * x[n + k])
+                .sum::<f64>()
+                + self.lock_prescribed_rate[j];
+        }
+        self.schur_solve(&mut r);
+        for k in 0..n {
+            if matches!(self.model.tree.motions[k], Motion::Free) {
+                x[n + k] -= (0..m)
+                    .map(|j| self.lock_solutions[(k, j)] * r[j])
+                    .sum::<f64>();
+            }
+        }
+        self.schur_rhs[m] = r;
     }
 
     /// Jacobian-vector product (∂f/∂x) v by a forward difference (the base value is cached for
@@ -214,32 +373,50 @@ impl Dynamics {
 
     /// Guard values of all elements at (t, x).
     pub(crate) fn guards(&mut self, t: f64, x: &[f64], g: &mut [f64]) {
-        self.update_kinematics(t, x);
+        if self.model.elements.iter().any(|e| e.lock().is_some()) {
+            self.solve(t, x); // stuck elements' guards need their lock moments
+        } else {
+            self.update_kinematics(t, x);
+            self.lock_moments.fill(0.0);
+        }
         g.fill(1.0);
-        let ctx = ElementContext {
-            time: t,
-            kinematics: &self.kin,
-        };
         let mut offset = 0;
-        for e in &self.model.elements {
+        for (e, &lock_moment) in self.model.elements.iter().zip(&self.lock_moments) {
+            let ctx = ElementContext {
+                time: t,
+                kinematics: &self.kin,
+                lock_moment,
+            };
             let n = e.guard_count();
             e.guards(&ctx, &mut g[offset..offset + n]);
             offset += n;
         }
     }
 
-    /// Lets every element update its mode at (t, x); returns (element, new mode) of changes.
-    pub(crate) fn update_modes(&mut self, t: f64, x: &[f64]) -> Vec<(usize, &'static str)> {
-        self.update_kinematics(t, x);
-        let ctx = ElementContext {
-            time: t,
-            kinematics: &self.kin,
-        };
+    /// Lets every element update its mode at (t, x) until the modes are consistent (a stuck
+    /// element may find its lock moment beyond the static limit and slide, which changes the
+    /// others' moments); stuck elements get their relative rate pinned to zero in `x`.
+    /// Returns (element, new mode) for every change.
+    pub(crate) fn update_modes(&mut self, t: f64, x: &mut [f64]) -> Vec<(usize, &'static str)> {
         let mut changed = vec![];
-        for (i, e) in self.model.elements.iter_mut().enumerate() {
-            if let Some(mode) = e.update_mode(&ctx) {
-                changed.push((i, mode));
+        for _ in 0..20 {
+            self.solve(t, x);
+            let mut any = false;
+            for (i, e) in self.model.elements.iter_mut().enumerate() {
+                let ctx = ElementContext {
+                    time: t,
+                    kinematics: &self.kin,
+                    lock_moment: self.lock_moments[i],
+                };
+                if let Some(mode) = e.update_mode(&ctx) {
+                    changed.push((i, mode));
+                    any = true;
+                }
             }
+            if !any {
+                break;
+            }
+            self.pin_locks(t, x);
         }
         self.invalidate_cache();
         changed

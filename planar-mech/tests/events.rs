@@ -52,8 +52,8 @@ fn gap_closing_time_is_located() {
         );
     }
     assert!(run.channel("mesh.force").unwrap()[i + 1].abs() < 1e-6);
-    assert_eq!(run.channel("mesh.mode").unwrap()[i], 0.0);
-    assert_eq!(run.channel("mesh.mode").unwrap()[i + 1], 1.0);
+    assert_eq!(run.channel("mesh.flank").unwrap()[i], 0.0);
+    assert_eq!(run.channel("mesh.flank").unwrap()[i + 1], 1.0);
     // Free flight: B did not move before the contact.
     assert_eq!(run.channel("b.w").unwrap()[i], 0.0);
     assert_eq!(

@@ -10,16 +10,18 @@ use crate::pair::{MeshGeometry, PairConstants};
 /// What a friction law may use: the mesh's loads, speeds and working geometry (SI units).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MeshState {
+    /// Signed normal force F, N: positive on the drive flank (A pushes B forwards).
+    pub flank_force: f64,
     /// Magnitude of the normal (line-of-action) force |F_n|, N.
     pub normal_force: f64,
     /// Pitch-line (rolling) speed v_w = r_wA (ω_A − θ̇), m/s, signed.
     pub pitch_line_speed: f64,
     /// Mean sliding speed v_g = (ω_A − ω_B) ḡ, m/s, signed (ḡ = `geometry.friction_lever`).
     pub sliding_speed: f64,
+    /// Direction of sliding the friction opposes (±1): the sliding mode's, else sign(v_g).
+    pub direction: f64,
     /// Sum velocity at the pitch point v_ΣC = 2 |v_w| sin α_w, m/s.
     pub sum_velocity: f64,
-    /// Power flowing from wheel A into the mesh, −τ_A,n (ω_A − θ̇), W (positive: A drives).
-    pub power_from_a: f64,
     /// Speed of wheel A relative to the centre line, ω_A − θ̇, rad/s.
     pub speed_a: f64,
     /// Speed of wheel B relative to the centre line, ω_B − θ̇, rad/s.
@@ -30,15 +32,48 @@ pub struct MeshState {
     pub geometry: MeshGeometry,
 }
 
-/// A tooth-friction law: the tangential friction force of the mesh while it slides.
+/// Which wheel delivers power into the mesh.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum DrivingWheel {
+    /// Wheel A drives (power flows A → B).
+    A,
+    /// Wheel B drives (power flows B → A).
+    B,
+}
+
+impl MeshState {
+    /// The driving wheel for relative motion in `direction` (sign of ω_A − ω_B): A drives when
+    /// the flank force and the motion have the same sign (A's power F r_bA (ω_A − θ̇) > 0).
+    pub fn driving_wheel(&self, direction: f64) -> DrivingWheel {
+        if self.flank_force * direction >= 0.0 {
+            DrivingWheel::A
+        } else {
+            DrivingWheel::B
+        }
+    }
+}
+
+/// A tooth-friction law: the tangential friction force of the mesh while it slides, and —
+/// for laws with stiction — the largest force it holds while stuck.
 ///
 /// The mesh-cycle averaged friction acts as equal and opposite moments ∓F_t ḡ on the two
-/// wheels, opposing their relative rotation ω_A − ω_B (docs/conventions.md), so its loss power
-/// is F_t |v_g| = F_t ḡ |ω_A − ω_B| and η = 1 − μ H_V at steady state for F_t = μ |F_n|.
+/// wheels, opposing their relative rotation ω_A − ω_B (docs/friction.md), so its loss power
+/// is F_t |v_g| = F_t ḡ |ω_A − ω_B|.
+///
+/// Laws whose [`static_force`](FrictionLaw::static_force) is `None` are event-free: the
+/// contact uses `sliding_force` with the sign of the sliding speed, and it must vanish
+/// continuously at zero speed. Laws with stiction run the Forward / Stuck / Backward state
+/// machine of the mesh element.
 #[typetag::serde(tag = "law")]
 pub trait FrictionLaw: DynClone + Debug + Send + Sync {
-    /// Magnitude of the friction force F_t ≥ 0 (N) while the mesh slides.
+    /// Magnitude of the friction force F_t ≥ 0 (N) while the mesh slides in `mesh.direction`.
     fn sliding_force(&self, mesh: &MeshState) -> f64;
+
+    /// The largest friction force (N) the stuck mesh holds against relative motion in
+    /// `direction` (±1); `None` for laws without stiction (they never stick).
+    fn static_force(&self, _mesh: &MeshState, _direction: f64) -> Option<f64> {
+        None
+    }
 
     /// Checks the parameters; errors name the field and the value.
     fn validate(&self) -> Result<(), GearError> {

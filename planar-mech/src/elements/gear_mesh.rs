@@ -1,7 +1,10 @@
 //! The gear contact as a force element between two wheel bodies.
 
-use gear_core::{FlankMode, ForcingError, FrictionLaw, GearContact, MeshEvaluation, StiffnessLaw};
+use gear_core::{
+    FlankMode, ForcingError, FrictionLaw, FrictionMode, GearContact, MeshEvaluation, StiffnessLaw,
+};
 
+use super::stick_slip::{SlipState, StickSlip};
 use super::{ChannelSpec, ElementContext, ForceElement, Loads};
 use crate::error::{ElementError, ModelError};
 use crate::tree::{Anchor, BodyTable};
@@ -9,9 +12,13 @@ use crate::tree::{Anchor, BodyTable};
 /// A gear mesh between wheel bodies A and B (wheel centres at the body origins).
 ///
 /// It applies the contact's (F_x, F_y, τ) to both wheels; the bearings carry the reaction, so
-/// epicyclic sets are never over-constrained (paper §2.5). With clearance (backlash, or a
-/// centre distance opened past the nominal one) the flank mode Separated / Drive / Coast
-/// changes at located events (guards ξ ∓ h).
+/// epicyclic sets are never over-constrained (paper §2.5). Two discrete states change at
+/// located events:
+/// - with clearance (backlash, or a centre distance opened past the nominal one) the flank
+///   mode Separated / Drive / Coast (guards ξ ∓ h);
+/// - with a friction law that has stiction, the Forward / Stuck / Backward mode of the
+///   relative rotation ω_A − ω_B ([`StickSlip`]); while stuck the friction moment is the lock
+///   moment solved with the accelerations (the tearing variable s_a of the paper).
 #[derive(Debug, Clone)]
 pub struct GearMesh<F = dyn FrictionLaw, S = dyn StiffnessLaw, E = dyn ForcingError>
 where
@@ -23,8 +30,10 @@ where
     wheels: [String; 2],
     contact: GearContact<F, S, E>,
     anchors: [Anchor; 2],
-    mode: FlankMode,
+    flank: FlankMode,
     clearance: bool,
+    friction: Option<StickSlip>,
+    speed_threshold: f64,
 }
 
 impl<F, S, E> GearMesh<F, S, E>
@@ -40,9 +49,17 @@ where
             wheels: [wheel_a.into(), wheel_b.into()],
             contact,
             anchors: [Anchor::Housing; 2],
-            mode: FlankMode::Separated,
+            flank: FlankMode::Separated,
             clearance: false,
+            friction: None,
+            speed_threshold: 1e-6,
         }
+    }
+
+    /// Sets the hysteresis w_small (rad/s) of the stick-slip guards (default 1e-6 rad/s).
+    pub fn with_speed_threshold(mut self, speed_threshold: f64) -> Self {
+        self.speed_threshold = speed_threshold;
+        self
     }
 
     /// The contact model.
@@ -51,14 +68,38 @@ where
     }
 
     /// Current flank mode (meaningful with clearance).
-    pub fn mode(&self) -> FlankMode {
-        self.mode
+    pub fn flank_mode(&self) -> FlankMode {
+        self.flank
     }
 
-    /// Evaluates the contact at this instant.
+    /// Current stick-slip state, for a friction law with stiction.
+    pub fn slip_state(&self) -> Option<SlipState> {
+        self.friction.map(|f| f.state)
+    }
+
+    /// Evaluates the contact at this instant (friction from the stick-slip state; while stuck
+    /// the friction moment is `ctx.lock_moment`).
     pub fn evaluate(&self, ctx: &ElementContext) -> Result<MeshEvaluation, ElementError> {
         let (a, b) = (ctx.frame(self.anchors[0]), ctx.frame(self.anchors[1]));
-        Ok(self.contact.evaluate(&a, &b, self.mode)?)
+        let friction = match self.friction.map(|f| f.state) {
+            None => FrictionMode::Slip,
+            Some(SlipState::Forward) => FrictionMode::Forward,
+            Some(SlipState::Backward) => FrictionMode::Backward,
+            Some(SlipState::Stuck) => FrictionMode::Stuck(ctx.lock_moment),
+        };
+        Ok(self.contact.evaluate(&a, &b, self.flank, friction)?)
+    }
+
+    /// Relative speed ω_A − ω_B (rad/s) and the static limits (N·m) forward and backward.
+    fn friction_terms(&self, e: &MeshEvaluation, ctx: &ElementContext) -> (f64, f64, f64) {
+        let (a, b) = (ctx.frame(self.anchors[0]), ctx.frame(self.anchors[1]));
+        let lever = e.kinematics.geometry.friction_lever;
+        let limit = |d| self.contact.static_force(e, d).unwrap_or(0.0) * lever;
+        (
+            a.angular_velocity - b.angular_velocity,
+            limit(1.0),
+            limit(-1.0),
+        )
     }
 
     fn gear_error(&self, e: gear_core::GearError) -> ModelError {
@@ -81,6 +122,13 @@ where
 
     fn bind(&mut self, bodies: &BodyTable) -> Result<(), ModelError> {
         self.contact.validate().map_err(|e| self.gear_error(e))?;
+        if !(self.speed_threshold.is_finite() && self.speed_threshold > 0.0) {
+            return Err(ModelError::invalid(
+                format!("{}.speed_threshold", self.name),
+                self.speed_threshold,
+                "finite and > 0",
+            ));
+        }
         self.anchors = [
             bodies.resolve(&self.name, &self.wheels[0])?,
             bodies.resolve(&self.name, &self.wheels[1])?,
@@ -105,10 +153,20 @@ where
             initial.frame(self.anchors[1]),
         );
         self.clearance = self.contact.has_clearance();
-        self.mode = self
+        self.flank = self
             .contact
             .flank_mode(&a, &b)
             .map_err(|e| self.gear_error(e))?;
+        let e = self
+            .contact
+            .evaluate(&a, &b, self.flank, FrictionMode::Slip)
+            .map_err(|e| self.gear_error(e))?;
+        self.friction = self.contact.has_stiction(&e).then(|| {
+            StickSlip::new(
+                a.angular_velocity - b.angular_velocity,
+                self.speed_threshold,
+            )
+        });
         Ok(())
     }
 
@@ -130,64 +188,113 @@ where
             ChannelSpec::new(format!("{n}.pressure_angle"), "rad"),
             ChannelSpec::new(format!("{n}.centre_line_angle"), "rad"),
             ChannelSpec::new(format!("{n}.loss_power"), "W"),
+            ChannelSpec::new(format!("{n}.damping_power"), "W"),
+            ChannelSpec::new(format!("{n}.mode"), "1"),
         ];
         if self.clearance {
-            c.push(ChannelSpec::new(format!("{n}.mode"), "1"));
+            c.push(ChannelSpec::new(format!("{n}.flank"), "1"));
         }
         c
     }
 
     fn record(&self, ctx: &ElementContext, out: &mut Vec<f64>) {
         match self.evaluate(ctx) {
-            Ok(e) => out.extend([
-                e.normal_force,
-                e.friction_force,
-                e.kinematics.transmission,
-                e.wheel_a.torque,
-                e.wheel_b.torque,
-                e.kinematics.geometry.pressure_angle,
-                e.kinematics.centre_line_angle,
-                e.loss_power,
-            ]),
-            Err(_) => out.extend([f64::NAN; 8]),
+            Ok(e) => {
+                let mode = match self.friction {
+                    Some(f) => f.as_number(),
+                    None => {
+                        e.kinematics.sliding_speed.signum()
+                            * f64::from(e.kinematics.sliding_speed != 0.0)
+                    }
+                };
+                out.extend([
+                    e.normal_force,
+                    e.friction_force,
+                    e.kinematics.transmission,
+                    e.wheel_a.torque,
+                    e.wheel_b.torque,
+                    e.kinematics.geometry.pressure_angle,
+                    e.kinematics.centre_line_angle,
+                    e.loss_power,
+                    e.damping_power,
+                    mode,
+                ])
+            }
+            Err(_) => out.extend([f64::NAN; 10]),
         }
         if self.clearance {
-            out.push(self.mode.as_number());
+            out.push(self.flank.as_number());
         }
     }
 
     fn guard_count(&self) -> usize {
-        if self.clearance {
-            2
-        } else {
-            0
-        }
+        2 * usize::from(self.clearance) + 2 * usize::from(self.friction.is_some())
     }
 
     fn guards(&self, ctx: &ElementContext, out: &mut [f64]) {
-        if !self.clearance {
-            return;
+        let Ok(e) = self.evaluate(ctx) else { return };
+        let mut i = 0;
+        if self.clearance {
+            out[..2].copy_from_slice(&self.contact.guards(&e));
+            i = 2;
         }
-        if let Ok(e) = self.evaluate(ctx) {
-            out.copy_from_slice(&self.contact.guards(&e));
+        if let Some(f) = self.friction {
+            let (w, forward, backward) = self.friction_terms(&e, ctx);
+            out[i..i + 2].copy_from_slice(&f.guards(w, ctx.lock_moment, forward, backward));
         }
     }
 
     fn update_mode(&mut self, ctx: &ElementContext) -> Option<&'static str> {
         let (a, b) = (ctx.frame(self.anchors[0]), ctx.frame(self.anchors[1]));
-        let mode = self.contact.flank_mode(&a, &b).ok()?;
-        if mode == self.mode {
-            return None;
+        let mut changed = None;
+        if self.clearance {
+            let flank = self.contact.flank_mode(&a, &b).ok()?;
+            if flank != self.flank {
+                self.flank = flank;
+                changed = Some(self.flank_name());
+            }
         }
-        self.mode = mode;
-        Some(self.mode_name())
+        if self.friction.is_some() {
+            let e = self.evaluate(ctx).ok()?;
+            let (w, forward, backward) = self.friction_terms(&e, ctx);
+            if let Some(f) = self.friction.as_mut() {
+                if let Some(name) = f.update(w, ctx.lock_moment, forward, backward) {
+                    changed = Some(name);
+                }
+            }
+        }
+        changed
     }
 
     fn mode_name(&self) -> &'static str {
+        match self.friction {
+            Some(f) if !self.clearance => f.name(),
+            _ => self.flank_name(),
+        }
+    }
+
+    fn can_lock(&self) -> bool {
+        self.friction.is_some()
+    }
+
+    fn lock(&self) -> Option<(Anchor, Anchor)> {
+        self.friction
+            .filter(StickSlip::is_stuck)
+            .map(|_| (self.anchors[0], self.anchors[1]))
+    }
+}
+
+impl<F, S, E> GearMesh<F, S, E>
+where
+    F: FrictionLaw + ?Sized,
+    S: StiffnessLaw + ?Sized,
+    E: ForcingError + ?Sized,
+{
+    fn flank_name(&self) -> &'static str {
         if !self.clearance {
             return "no clearance";
         }
-        match self.mode {
+        match self.flank {
             FlankMode::Separated => "separated",
             FlankMode::Drive => "drive flank",
             FlankMode::Coast => "coast flank",

@@ -5,11 +5,13 @@
 mod applied_load;
 mod gear_mesh;
 mod rotational_spring_damper;
+mod stick_slip;
 mod translational_spring_damper;
 
 pub use applied_load::{AppliedForce, AppliedTorque};
 pub use gear_mesh::GearMesh;
 pub use rotational_spring_damper::RotationalSpringDamper;
+pub use stick_slip::{SlipState, StickSlip};
 pub use translational_spring_damper::TranslationalSpringDamper;
 
 use std::fmt::Debug;
@@ -38,13 +40,17 @@ impl ChannelSpec {
     }
 }
 
-/// What an element sees at one instant: the time and every body's frame state.
+/// What an element sees at one instant: the time, every body's frame state and — for an
+/// element that is locked (stuck) — its lock moment.
 #[derive(Debug, Clone, Copy)]
 pub struct ElementContext<'a> {
     /// Simulation time, s.
     pub time: f64,
     /// Kinematics of the tree.
     pub kinematics: &'a Kinematics,
+    /// The moment M (N·m) that holds this element's lock, acting −M on the lock's first
+    /// anchor and +M on its second; zero when the element is not locked.
+    pub lock_moment: f64,
 }
 
 impl ElementContext<'_> {
@@ -154,6 +160,18 @@ pub trait ForceElement: Debug + Send + Sync {
     /// The current mode in words (for error messages); `-` for elements without modes.
     fn mode_name(&self) -> &'static str {
         "-"
+    }
+
+    /// Whether the element can ever lock a relative rotation (stiction); sizes work space.
+    fn can_lock(&self) -> bool {
+        false
+    }
+
+    /// The relative rotation the element holds locked now (a stuck friction element): the
+    /// angular acceleration of anchor `a` relative to anchor `b` is held at zero by a moment
+    /// solved together with the accelerations and handed back as `ctx.lock_moment`.
+    fn lock(&self) -> Option<(Anchor, Anchor)> {
+        None
     }
 
     /// Times at which the element's inputs jump (restart points for the integrator).

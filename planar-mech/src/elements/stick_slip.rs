@@ -1,0 +1,117 @@
+//! The Forward / Stuck / Backward friction state machine (Otter, Elmqvist & Mattsson 1999, as
+//! in MSL `PartialFriction` and `LossyGear`), shared by gear meshes and bearing friction.
+
+/// The friction mode of an element with stiction.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SlipState {
+    /// Sliding with positive relative speed w > 0.
+    Forward,
+    /// Relative motion locked: the lock moment is solved with the accelerations.
+    Stuck,
+    /// Sliding with negative relative speed w < 0.
+    Backward,
+}
+
+/// Forward / Stuck / Backward with located transitions.
+///
+/// - Forward ends when w < −w_small, Backward when w > w_small (hysteresis, so a guard never
+///   starts at zero after a restart); the element then tries Stuck, and the model re-solves.
+/// - Stuck ends when the lock moment M exceeds the static limit in either direction
+///   (StartForward: M > M_max,forward; StartBackward: M < −M_max,backward).
+/// - On entering Stuck the relative speed is pinned to exactly zero by the engine.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StickSlip {
+    /// Current mode.
+    pub state: SlipState,
+    /// Hysteresis w_small on the relative speed, rad/s.
+    pub speed_threshold: f64,
+}
+
+impl StickSlip {
+    /// The mode implied by a relative speed `w` at the start: sliding beyond ±w_small, else
+    /// stuck (the model then checks the lock moment against the limits).
+    pub fn new(w: f64, speed_threshold: f64) -> Self {
+        let state = if w > speed_threshold {
+            SlipState::Forward
+        } else if w < -speed_threshold {
+            SlipState::Backward
+        } else {
+            SlipState::Stuck
+        };
+        Self {
+            state,
+            speed_threshold,
+        }
+    }
+
+    /// Whether the relative motion is locked.
+    pub fn is_stuck(&self) -> bool {
+        self.state == SlipState::Stuck
+    }
+
+    /// −1 backward, 0 stuck, +1 forward (MSL mode numbers).
+    pub fn as_number(&self) -> f64 {
+        match self.state {
+            SlipState::Forward => 1.0,
+            SlipState::Stuck => 0.0,
+            SlipState::Backward => -1.0,
+        }
+    }
+
+    /// The mode in words.
+    pub fn name(&self) -> &'static str {
+        match self.state {
+            SlipState::Forward => "forward",
+            SlipState::Stuck => "stuck",
+            SlipState::Backward => "backward",
+        }
+    }
+
+    /// Guard values: sliding `[w ± w_small, 1]`, stuck `[M_max,f − M, M_max,b + M]`.
+    pub fn guards(&self, w: f64, moment: f64, limit_forward: f64, limit_backward: f64) -> [f64; 2] {
+        match self.state {
+            SlipState::Forward => [w + self.speed_threshold, 1.0],
+            SlipState::Backward => [w - self.speed_threshold, 1.0],
+            SlipState::Stuck => [limit_forward - moment, limit_backward + moment],
+        }
+    }
+
+    /// The transition at an event; returns the new mode's name when it changed.
+    pub fn update(
+        &mut self,
+        w: f64,
+        moment: f64,
+        limit_forward: f64,
+        limit_backward: f64,
+    ) -> Option<&'static str> {
+        let next = match self.state {
+            SlipState::Forward if w < -self.speed_threshold => SlipState::Stuck,
+            SlipState::Backward if w > self.speed_threshold => SlipState::Stuck,
+            SlipState::Stuck if moment > limit_forward => SlipState::Forward,
+            SlipState::Stuck if moment < -limit_backward => SlipState::Backward,
+            s => s,
+        };
+        if next == self.state {
+            return None;
+        }
+        self.state = next;
+        Some(self.name())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn transitions_follow_the_state_machine() {
+        let mut s = StickSlip::new(1.0, 1e-6);
+        assert_eq!(s.state, SlipState::Forward);
+        assert_eq!(s.update(-2e-6, 0.0, 1.0, 1.0), Some("stuck"));
+        assert_eq!(s.update(0.0, 0.5, 1.0, 1.0), None);
+        assert!(s.guards(0.0, 0.5, 1.0, 1.0).iter().all(|&g| g > 0.0));
+        assert_eq!(s.update(0.0, -1.5, 1.0, 1.0), Some("backward"));
+        assert!(s.guards(0.0, 0.0, 1.0, 1.0)[0] < 0.0);
+        assert_eq!(StickSlip::new(0.0, 1e-6).state, SlipState::Stuck);
+    }
+}
