@@ -1,4 +1,5 @@
 //! Every registered stiffness law round-trips by name; the linear law is monotone and finite.
+//! (Properties of the other laws: tests/laws.rs.)
 
 use gear_core::catalogue::{stiffness_laws, verify_round_trip};
 use gear_core::{Compression, PairGeometry, StiffnessLaw, WheelParameters};
@@ -25,7 +26,15 @@ fn compression(deformation: f64, rate: f64) -> Compression {
 #[test]
 fn catalogue_defaults_round_trip_by_name() {
     let entries = stiffness_laws();
-    assert!(entries.iter().any(|e| e.name == "linear"));
+    for name in [
+        "damaged_tooth",
+        "linear",
+        "mesh_cycle",
+        "nonlinear",
+        "table",
+    ] {
+        assert!(entries.iter().any(|e| e.name == name), "{name} missing");
+    }
     verify_round_trip(&entries).unwrap();
     let missing = serde_json::from_str::<Box<dyn StiffnessLaw>>(
         r#"{"law":"linear","stiffness_per_width":1}"#,
@@ -35,6 +44,21 @@ fn catalogue_defaults_round_trip_by_name() {
         missing.to_string().contains("damping_per_width"),
         "{missing}"
     );
+    // A nested law in a file: the damaged tooth wraps the mesh cycle.
+    let nested: Box<dyn StiffnessLaw> = serde_json::from_str(
+        r#"{"law":"damaged_tooth","wheel":"b","tooth":3,"factor":0.6,
+            "healthy":{"law":"mesh_cycle","mean_stiffness_per_width":2e10,
+                       "single_to_double":0.7,"damping_per_width":2e7,
+                       "smoothing":0.1,"phase":0}}"#,
+    )
+    .unwrap();
+    nested.validate().unwrap();
+    let bad: Box<dyn StiffnessLaw> = serde_json::from_str(
+        r#"{"law":"table","points":[[0,0],[1e-6,5],[2e-6,4]],"damping_per_width":0}"#,
+    )
+    .unwrap();
+    let e = bad.validate().unwrap_err().to_string();
+    assert!(e.contains("points[2].force"), "{e}");
 }
 
 #[test]

@@ -100,6 +100,14 @@ impl Run {
         self.columns.push(values);
     }
 
+    /// Removes the last row.
+    pub(crate) fn pop_row(&mut self) {
+        self.time.pop();
+        for c in &mut self.columns {
+            c.pop();
+        }
+    }
+
     /// Writes the run as CSV: header `time [s]`, `name [unit]`, …; full precision.
     pub fn write_csv(&self, path: &Path) -> std::io::Result<()> {
         let all: Vec<(&str, &str)> = self

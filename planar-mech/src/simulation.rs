@@ -112,12 +112,17 @@ pub fn simulate(model: Model, options: &SimulationOptions) -> Result<Run, Simula
         let s = system.borrow();
         (s.state_count(), s.initial_state(), s.guard_count())
     };
-    // Consistent initial modes (a mesh at rest may be stuck, or slide at once).
-    let x0 = {
-        let mut x0 = x0;
-        system.borrow_mut().update_modes(0.0, &mut x0);
-        x0
-    };
+    // Consistent initial modes (a mesh at rest may be stuck, or slide at once): logged as
+    // events at t = 0 with a row before and after, as Dymola does.
+    let mut recorder = Recorder::new(&system.borrow());
+    let mut x0 = x0;
+    recorder.sample(&system, 0.0, &x0);
+    let changed = system.borrow_mut().update_modes(0.0, &mut x0);
+    if changed.is_empty() {
+        recorder.run.pop_row();
+    } else {
+        recorder.log_events(&system, 0.0, changed, options)?;
+    }
     let solver_error = |e: diffsol::error::DiffsolError| SimulationError::Solver {
         time: 0.0,
         cause: e.to_string(),
@@ -141,11 +146,13 @@ pub fn simulate(model: Model, options: &SimulationOptions) -> Result<Run, Simula
             problem.bdf::<NalgebraLU<f64>>().map_err(solver_error)?,
             &system,
             options,
+            recorder,
         ),
         Method::TrBdf2 => drive(
             problem.tr_bdf2::<NalgebraLU<f64>>().map_err(solver_error)?,
             &system,
             options,
+            recorder,
         ),
         Method::Esdirk34 => drive(
             problem
@@ -153,6 +160,7 @@ pub fn simulate(model: Model, options: &SimulationOptions) -> Result<Run, Simula
                 .map_err(solver_error)?,
             &system,
             options,
+            recorder,
         ),
     }
 }
@@ -162,12 +170,12 @@ fn drive<'a, Eqn, S>(
     mut solver: S,
     system: &RefCell<Dynamics>,
     options: &SimulationOptions,
+    mut recorder: Recorder,
 ) -> Result<Run, SimulationError>
 where
     Eqn: OdeEquations<T = f64, V = State> + 'a,
     S: OdeSolverMethod<'a, Eqn>,
 {
-    let mut recorder = Recorder::new(&system.borrow());
     let end = options.end_time;
     let grid_count = (end / options.output_interval).round() as usize;
     let grid = |i: usize| (i as f64 * options.output_interval).min(end);
@@ -175,8 +183,6 @@ where
     let mut breakpoints = system.borrow().breakpoints(end);
     breakpoints.reverse();
     let mut restarts = 0;
-    let mut events_per_element = vec![0usize; system.borrow().model.elements.len()];
-    let mut recent: Vec<Vec<f64>> = vec![vec![]; events_per_element.len()];
     let fail = |system: &RefCell<Dynamics>, t: f64, cause: String| -> SimulationError {
         match system.borrow_mut().failure.take() {
             Some(f) => SimulationError::Element {
@@ -236,26 +242,7 @@ where
                     let mut y = solver.state().y.clone_as_vec();
                     recorder.sample(system, t_root, &y);
                     let changed = system.borrow_mut().update_modes(t_root, &mut y);
-                    for (element, mode) in changed {
-                        events_per_element[element] += 1;
-                        let name = system.borrow().model.elements[element].name().to_string();
-                        let times = &mut recent[element];
-                        times.push(t_root);
-                        times.retain(|&t| t > t_root - options.chatter_window);
-                        if times.len() > options.chatter_events {
-                            return Err(SimulationError::Chattering {
-                                element: name,
-                                count: times.len(),
-                                from: times[0],
-                                to: t_root,
-                            });
-                        }
-                        recorder.run.events.push(Event {
-                            time: t_root,
-                            element: name,
-                            mode,
-                        });
-                    }
+                    recorder.log_events(system, t_root, changed, options)?;
                     restart(&mut solver, system, t_root, &y);
                     recorder.sample(system, t_root, &y);
                 }
@@ -291,7 +278,7 @@ where
             .model
             .elements
             .iter()
-            .zip(&events_per_element)
+            .zip(&recorder.events_per_element)
             .filter(|(e, _)| e.guard_count() > 0)
             .map(|(e, &n)| (e.name().to_string(), n))
             .collect(),
@@ -315,9 +302,11 @@ where
         .copy_from(&State::from_slice(&dy, *state.dy.context()));
 }
 
-/// Samples channels into a [`Run`].
+/// Samples channels into a [`Run`] and keeps the event log.
 struct Recorder {
     run: Run,
+    events_per_element: Vec<usize>,
+    recent_events: Vec<Vec<f64>>,
     sampling_evaluations: usize,
     has_position: Vec<bool>,
     row: Vec<f64>,
@@ -355,16 +344,51 @@ impl Recorder {
             channels.extend(e.channels().into_iter().map(|c| (c.name, c.unit)));
         }
         let columns = vec![vec![]; channels.len()];
+        let elements = system.model.elements.len();
         Self {
             run: Run {
                 channels,
                 columns,
                 ..Run::default()
             },
+            events_per_element: vec![0; elements],
+            recent_events: vec![vec![]; elements],
             sampling_evaluations: 0,
             has_position,
             row: vec![],
         }
+    }
+
+    /// Logs mode changes at `t`; fails when an element switches more than the chattering
+    /// limit allows within the window.
+    fn log_events(
+        &mut self,
+        system: &RefCell<Dynamics>,
+        t: f64,
+        changed: Vec<(usize, &'static str)>,
+        options: &SimulationOptions,
+    ) -> Result<(), SimulationError> {
+        for (element, mode) in changed {
+            self.events_per_element[element] += 1;
+            let name = system.borrow().model.elements[element].name().to_string();
+            let times = &mut self.recent_events[element];
+            times.push(t);
+            times.retain(|&s| s > t - options.chatter_window);
+            if times.len() > options.chatter_events {
+                return Err(SimulationError::Chattering {
+                    element: name,
+                    count: times.len(),
+                    from: times[0],
+                    to: t,
+                });
+            }
+            self.run.events.push(Event {
+                time: t,
+                element: name,
+                mode,
+            });
+        }
+        Ok(())
     }
 
     fn sample(&mut self, system: &RefCell<Dynamics>, t: f64, x: &[f64]) {
