@@ -2,7 +2,7 @@
 
 use approx::assert_relative_eq;
 use examples::cli::ExampleArgs;
-use examples::models::{epicyclic, spur_gear};
+use examples::models::{epicyclic, lossy_gear, spur_gear};
 use examples::reference::{reference_dir, tube_compare, Trajectories};
 
 fn args(name: &str, quick: bool) -> ExampleArgs {
@@ -12,21 +12,64 @@ fn args(name: &str, quick: bool) -> ExampleArgs {
     }
 }
 
-#[test]
-fn spur_gear_stays_in_the_reference_tube() {
-    let a = args("spur", false);
-    spur_gear::run(&a).unwrap();
+/// Compares `file` written into `out` with the reference `reference` for `signals`.
+fn assert_in_tube(out: &std::path::Path, file: &str, reference: &str, signals: &[&str]) {
     let Some(dir) = reference_dir() else {
         eprintln!("SKIPPED: reference folder not found (set GEAR_REFERENCE_DIR or place shared/ beside the workspace)");
         return;
     };
-    let reference = Trajectories::read(&dir.join(spur_gear::REFERENCE)).unwrap();
-    let ours = Trajectories::read(&a.out.join("spur_gear.csv")).unwrap();
-    for signal in ["gearA.phi", "gearB_Bearing.phi"] {
+    let reference = Trajectories::read(&dir.join(reference)).unwrap();
+    let ours = Trajectories::read(&out.join(file)).unwrap();
+    for signal in signals {
         let r = tube_compare(&reference, &ours, signal, signal, 2e-3).unwrap();
         println!("{r:?}");
         assert_eq!(r.outside, 0, "{r:?}");
     }
+}
+
+#[test]
+fn spur_gear_stays_in_the_reference_tube() {
+    let a = args("spur", false);
+    spur_gear::run(&a).unwrap();
+    assert_in_tube(
+        &a.out,
+        "spur_gear.csv",
+        spur_gear::REFERENCE,
+        &["gearA.phi", "gearB_Bearing.phi"],
+    );
+}
+
+#[test]
+fn lossy_gear_demos_stay_in_the_reference_tubes() {
+    let signals = ["Inertia2.phi", "Inertia2.w", "gear.mode"];
+    let a = args("lossy1", false);
+    let run = lossy_gear::run_demo1(&a).unwrap();
+    assert_in_tube(
+        &a.out,
+        "lossy_gear_demo1.csv",
+        lossy_gear::REFERENCE_DEMO1,
+        &signals,
+    );
+    // MSL: backward at 0, stuck at 0.0805, forward at 0.1995, stuck at 0.3713, backward at 0.4645.
+    let times: Vec<f64> = run.events.iter().map(|e| e.time).collect();
+    for (t, expect) in times.iter().zip([0.0, 0.0805, 0.1995, 0.3713, 0.4645]) {
+        assert!((t - expect).abs() < 1e-3, "{times:?}");
+    }
+    let a = args("lossy3", false);
+    let run = lossy_gear::run_demo3(&a).unwrap();
+    assert_in_tube(
+        &a.out,
+        "lossy_gear_demo3.csv",
+        lossy_gear::REFERENCE_DEMO3,
+        &signals,
+    );
+    assert_eq!(
+        run.events.len(),
+        1,
+        "sticks once at 0.02 s and stays stuck: {:?}",
+        run.events
+    );
+    assert!((run.events[0].time - 0.02).abs() < 1e-4);
 }
 
 #[test]

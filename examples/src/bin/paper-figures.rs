@@ -5,12 +5,14 @@ use examples::cli::{Example, ExampleArgs};
 
 fn main() -> std::process::ExitCode {
     let args = ExampleArgs::parse();
-    let examples: [(&str, Example); 2] = [
+    let examples: [(&str, Example); 4] = [
         ("spur_gear", examples::models::spur_gear::run),
         ("epicyclic", examples::models::epicyclic::run),
+        ("lossy_gear_demo1", examples::models::lossy_gear::run_demo1),
+        ("lossy_gear_demo3", examples::models::lossy_gear::run_demo3),
     ];
     println!(
-        "{:<12} {:>8} {:>10} {:>8} {:>8}  output",
+        "{:<18} {:>8} {:>10} {:>8} {:>8}  output",
         "example", "rows", "wall [s]", "steps", "events"
     );
     let mut failed = false;
@@ -18,7 +20,7 @@ fn main() -> std::process::ExitCode {
         let started = std::time::Instant::now();
         match run(&args) {
             Ok(r) => println!(
-                "{name:<12} {:>8} {:>10.3} {:>8} {:>8}  {}",
+                "{name:<18} {:>8} {:>10.3} {:>8} {:>8}  {}",
                 r.time.len(),
                 started.elapsed().as_secs_f64(),
                 r.statistics.steps,

@@ -77,6 +77,9 @@ impl StickSlip {
     }
 
     /// The transition at an event; returns the new mode's name when it changed.
+    ///
+    /// A located event puts its guard at zero to rounding, so the comparisons allow a
+    /// relative 1e-9: a guard that has reached its limit switches.
     pub fn update(
         &mut self,
         w: f64,
@@ -84,11 +87,13 @@ impl StickSlip {
         limit_forward: f64,
         limit_backward: f64,
     ) -> Option<&'static str> {
+        let speed = self.speed_threshold * (1.0 - 1e-9);
+        let slack = 1e-9 * (limit_forward.abs() + limit_backward.abs()) + f64::MIN_POSITIVE;
         let next = match self.state {
-            SlipState::Forward if w < -self.speed_threshold => SlipState::Stuck,
-            SlipState::Backward if w > self.speed_threshold => SlipState::Stuck,
-            SlipState::Stuck if moment > limit_forward => SlipState::Forward,
-            SlipState::Stuck if moment < -limit_backward => SlipState::Backward,
+            SlipState::Forward if w < -speed => SlipState::Stuck,
+            SlipState::Backward if w > speed => SlipState::Stuck,
+            SlipState::Stuck if moment > limit_forward - slack => SlipState::Forward,
+            SlipState::Stuck if moment < -(limit_backward - slack) => SlipState::Backward,
             s => s,
         };
         if next == self.state {
