@@ -55,7 +55,7 @@ mod tree;
 
 pub use body::{BodySpec, Joint, Motion, HOUSING};
 pub use elements::{
-    AppliedForce, AppliedTorque, ChannelSpec, ElementContext, ForceElement, GearMesh, Loads,
+    AppliedForce, AppliedTorque, ChannelSpec, ElementContext, ForceElement, GearMesh, Loads, Motor,
     RotationalSpringDamper, SlipState, StickSlip, TranslationalSpringDamper,
 };
 pub use error::{ElementError, ModelError, SimulationError};

@@ -83,16 +83,8 @@ impl ModelBuilder {
         let mut initial = tree.kinematics();
         tree.forward(&initial_q, &initial_u, &mut initial);
         let (r, i) = (
-            ElementContext {
-                time: 0.0,
-                kinematics: &reference,
-                lock_moment: 0.0,
-            },
-            ElementContext {
-                time: 0.0,
-                kinematics: &initial,
-                lock_moment: 0.0,
-            },
+            ElementContext::new(0.0, &reference),
+            ElementContext::new(0.0, &initial),
         );
         for e in elements.iter_mut() {
             e.prepare(&r, &i)?;

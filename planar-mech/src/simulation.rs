@@ -11,7 +11,6 @@ use diffsol::{
 use serde::{Deserialize, Serialize};
 
 use crate::body::Motion;
-use crate::elements::ElementContext;
 use crate::error::SimulationError;
 use crate::model::Model;
 use crate::run::{Event, Run, Statistics};
@@ -412,14 +411,7 @@ impl Recorder {
                 ]);
             }
         }
-        for (e, &lock_moment) in s.model.elements.iter().zip(&s.lock_moments) {
-            let ctx = ElementContext {
-                time: t,
-                kinematics: &s.kin,
-                lock_moment,
-            };
-            e.record(&ctx, &mut self.row);
-        }
+        s.record_elements(t, x, &mut self.row);
         self.run.push_row(t, &self.row);
     }
 }

@@ -1,7 +1,7 @@
 //! The equations of motion M(q) u̇ = Q(q, u, t) in minimal coordinates, with preallocated
 //! work space: the right-hand side and its Jacobian-vector product never allocate.
 
-use nalgebra::{Cholesky, DMatrix, DVector, Vector2};
+use nalgebra::{Cholesky, DMatrix, DVector, Vector2, Vector3};
 
 use crate::body::Motion;
 use crate::elements::{ElementContext, Loads};
@@ -53,6 +53,8 @@ pub struct Dynamics {
     schur: Vec<DMatrix<f64>>,
     schur_rhs: Vec<DVector<f64>>,
     pub(crate) lock_moments: Vec<f64>,
+    state_offsets: Vec<usize>,
+    body_accelerations: Vec<Vector3<f64>>,
     pub(crate) failure: Option<Failure>,
     pub(crate) counters: Counters,
 }
@@ -61,6 +63,12 @@ impl Dynamics {
     /// Work space for `model`.
     pub fn new(model: Model) -> Self {
         let n = model.tree.dof_count;
+        let total = 2 * n
+            + model
+                .elements
+                .iter()
+                .map(|e| e.state_count())
+                .sum::<usize>();
         let max_locks = model.elements.iter().filter(|e| e.can_lock()).count();
         Self {
             prescribed_accel: vec![0.0; n],
@@ -73,6 +81,16 @@ impl Dynamics {
             schur: (0..=max_locks).map(|m| DMatrix::zeros(m, m)).collect(),
             schur_rhs: (0..=max_locks).map(DVector::zeros).collect(),
             lock_moments: vec![0.0; model.elements.len()],
+            state_offsets: model
+                .elements
+                .iter()
+                .scan(2 * n, |next, e| {
+                    let offset = *next;
+                    *next += e.state_count();
+                    Some(offset)
+                })
+                .collect(),
+            body_accelerations: vec![Vector3::zeros(); model.tree.bodies.len()],
             kin: model.tree.kinematics(),
             loads: Loads::new(model.tree.bodies.len()),
             q: vec![0.0; n],
@@ -80,10 +98,10 @@ impl Dynamics {
             mass: DMatrix::zeros(n, n),
             factor: DMatrix::zeros(n, n),
             accel: DVector::zeros(n),
-            jvp_point: vec![f64::NAN; 2 * n],
-            jvp_base: vec![0.0; 2 * n],
-            jvp_shifted: vec![0.0; 2 * n],
-            jvp_result: vec![0.0; 2 * n],
+            jvp_point: vec![f64::NAN; total],
+            jvp_base: vec![0.0; total],
+            jvp_shifted: vec![0.0; total],
+            jvp_result: vec![0.0; total],
             jvp_time: f64::NAN,
             failure: None,
             counters: Counters::default(),
@@ -91,16 +109,31 @@ impl Dynamics {
         }
     }
 
-    /// Number of states: coordinates and rates.
+    /// Number of states: coordinates q, rates u, then the elements' auxiliary states.
     pub fn state_count(&self) -> usize {
-        2 * self.model.tree.dof_count
+        self.jvp_base.len()
     }
 
     /// The initial state vector.
     pub fn initial_state(&self) -> Vec<f64> {
         let mut x = self.model.initial_q.clone();
         x.extend_from_slice(&self.model.initial_u);
+        x.resize(self.state_count(), 0.0);
+        for (e, &offset) in self.model.elements.iter().zip(&self.state_offsets) {
+            e.initial_state(&mut x[offset..offset + e.state_count()]);
+        }
         x
+    }
+
+    /// The context of element `i` at (t, x).
+    fn context<'a>(&'a self, i: usize, t: f64, x: &'a [f64]) -> ElementContext<'a> {
+        element_context(
+            t,
+            &self.kin,
+            self.lock_moments[i],
+            &x[self.state_offsets[i]..self.state_offsets[i] + self.model.elements[i].state_count()],
+            &self.body_accelerations,
+        )
     }
 
     /// Number of guard functions over all elements (at least one, a constant, for the solver).
@@ -132,14 +165,10 @@ impl Dynamics {
     }
 
     /// Evaluates the element wrenches at the current kinematics.
-    fn apply_elements(&mut self, t: f64) {
+    fn apply_elements(&mut self, t: f64, x: &[f64]) {
         self.loads.clear();
-        let ctx = ElementContext {
-            time: t,
-            kinematics: &self.kin,
-            lock_moment: 0.0,
-        };
-        for e in &self.model.elements {
+        for (e, &offset) in self.model.elements.iter().zip(&self.state_offsets) {
+            let ctx = element_context(t, &self.kin, 0.0, &x[offset..offset + e.state_count()], &[]);
             if let Err(err) = e.apply(&ctx, &mut self.loads) {
                 if self.failure.is_none() {
                     self.failure = Some(Failure {
@@ -158,7 +187,7 @@ impl Dynamics {
     fn solve(&mut self, t: f64, x: &[f64]) {
         let n = self.model.tree.dof_count;
         self.update_kinematics(t, x);
-        self.apply_elements(t);
+        self.apply_elements(t, x);
         self.mass.fill(0.0);
         self.model.tree.add_mass_matrix(&self.kin, &mut self.mass);
         let forces = self.accel.as_mut_slice();
@@ -306,6 +335,28 @@ impl Dynamics {
         self.solve(t, x);
         dx[..n].copy_from_slice(&self.u);
         dx[n..2 * n].copy_from_slice(self.accel.as_slice());
+        if dx.len() > 2 * n {
+            self.update_body_accelerations();
+            for i in 0..self.model.elements.len() {
+                let (offset, count) = (self.state_offsets[i], self.model.elements[i].state_count());
+                let ctx = self.context(i, t, x);
+                self.model.elements[i].state_derivative(&ctx, &mut dx[offset..offset + count]);
+            }
+        }
+    }
+
+    /// Body accelerations J u̇ + c after a solve.
+    fn update_body_accelerations(&mut self) {
+        let j = &self.kin.jacobian;
+        for (i, b) in self.model.tree.bodies.iter().enumerate() {
+            let mut a = self.kin.bias[i];
+            for &k in &b.dofs {
+                for r in 0..3 {
+                    a[r] += j[(3 * i + r, k)] * self.accel[k];
+                }
+            }
+            self.body_accelerations[i] = a;
+        }
     }
 
     /// Makes every active lock's relative rate exactly zero by the smallest mass-weighted
@@ -381,14 +432,9 @@ impl Dynamics {
         }
         g.fill(1.0);
         let mut offset = 0;
-        for (e, &lock_moment) in self.model.elements.iter().zip(&self.lock_moments) {
-            let ctx = ElementContext {
-                time: t,
-                kinematics: &self.kin,
-                lock_moment,
-            };
+        for (i, e) in self.model.elements.iter().enumerate() {
             let n = e.guard_count();
-            e.guards(&ctx, &mut g[offset..offset + n]);
+            e.guards(&self.context(i, t, x), &mut g[offset..offset + n]);
             offset += n;
         }
     }
@@ -403,11 +449,14 @@ impl Dynamics {
             self.solve(t, x);
             let mut any = false;
             for (i, e) in self.model.elements.iter_mut().enumerate() {
-                let ctx = ElementContext {
-                    time: t,
-                    kinematics: &self.kin,
-                    lock_moment: self.lock_moments[i],
-                };
+                let offset = self.state_offsets[i];
+                let ctx = element_context(
+                    t,
+                    &self.kin,
+                    self.lock_moments[i],
+                    &x[offset..offset + e.state_count()],
+                    &[],
+                );
                 if let Some(mode) = e.update_mode(&ctx) {
                     changed.push((i, mode));
                     any = true;
@@ -420,6 +469,13 @@ impl Dynamics {
         }
         self.invalidate_cache();
         changed
+    }
+
+    /// Calls `record` of every element at (t, x), after `derivative`.
+    pub(crate) fn record_elements(&self, t: f64, x: &[f64], out: &mut Vec<f64>) {
+        for (i, e) in self.model.elements.iter().enumerate() {
+            e.record(&self.context(i, t, x), out);
+        }
     }
 
     /// Joint reaction force on each body from its parent (world frame), after `derivative`.
@@ -440,5 +496,21 @@ impl Dynamics {
             }
         }
         f
+    }
+}
+
+/// An element's context from the engine's parts.
+fn element_context<'a>(
+    time: f64,
+    kinematics: &'a Kinematics,
+    lock_moment: f64,
+    state: &'a [f64],
+    accelerations: &'a [Vector3<f64>],
+) -> ElementContext<'a> {
+    ElementContext {
+        lock_moment,
+        state,
+        accelerations,
+        ..ElementContext::new(time, kinematics)
     }
 }

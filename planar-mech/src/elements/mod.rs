@@ -4,19 +4,21 @@
 
 mod applied_load;
 mod gear_mesh;
+mod motor;
 mod rotational_spring_damper;
 mod stick_slip;
 mod translational_spring_damper;
 
 pub use applied_load::{AppliedForce, AppliedTorque};
 pub use gear_mesh::GearMesh;
+pub use motor::Motor;
 pub use rotational_spring_damper::RotationalSpringDamper;
 pub use stick_slip::{SlipState, StickSlip};
 pub use translational_spring_damper::TranslationalSpringDamper;
 
 use std::fmt::Debug;
 
-use nalgebra::Vector2;
+use nalgebra::{Vector2, Vector3};
 
 use crate::error::{ElementError, ModelError};
 use crate::tree::{Anchor, BodyTable, FrameState, Kinematics};
@@ -40,8 +42,9 @@ impl ChannelSpec {
     }
 }
 
-/// What an element sees at one instant: the time, every body's frame state and — for an
-/// element that is locked (stuck) — its lock moment.
+/// What an element sees at one instant: the time, every body's frame state, the element's
+/// own auxiliary states, — for an element that is locked (stuck) — its lock moment, and —
+/// while its auxiliary derivatives are evaluated — the bodies' accelerations.
 #[derive(Debug, Clone, Copy)]
 pub struct ElementContext<'a> {
     /// Simulation time, s.
@@ -51,12 +54,39 @@ pub struct ElementContext<'a> {
     /// The moment M (N·m) that holds this element's lock, acting −M on the lock's first
     /// anchor and +M on its second; zero when the element is not locked.
     pub lock_moment: f64,
+    /// The element's auxiliary states (see [`ForceElement::state_count`]).
+    pub state: &'a [f64],
+    /// Accelerations (ẍ, ÿ, φ̈) of every body; empty except in `state_derivative`.
+    pub accelerations: &'a [Vector3<f64>],
 }
 
-impl ElementContext<'_> {
+impl<'a> ElementContext<'a> {
+    /// A context at time `t` with no lock moment, states or accelerations.
+    pub fn new(time: f64, kinematics: &'a Kinematics) -> Self {
+        Self {
+            time,
+            kinematics,
+            lock_moment: 0.0,
+            state: &[],
+            accelerations: &[],
+        }
+    }
+
     /// Frame state of an anchor.
     pub fn frame(&self, anchor: Anchor) -> FrameState {
         self.kinematics.frame(anchor)
+    }
+
+    /// Acceleration (ẍ, ÿ, φ̈) of an anchor, when available (the housing does not move).
+    pub fn acceleration(&self, anchor: Anchor) -> Vector3<f64> {
+        match anchor {
+            Anchor::Housing => Vector3::zeros(),
+            Anchor::Body(i) => self
+                .accelerations
+                .get(i)
+                .copied()
+                .unwrap_or_else(Vector3::zeros),
+        }
     }
 }
 
@@ -161,6 +191,19 @@ pub trait ForceElement: Debug + Send + Sync {
     fn mode_name(&self) -> &'static str {
         "-"
     }
+
+    /// Number of auxiliary first-order states the element owns (motor lags, suspension
+    /// states, …); they are integrated with the mechanics and handed back in `ctx.state`.
+    fn state_count(&self) -> usize {
+        0
+    }
+
+    /// Writes the initial values of the auxiliary states.
+    fn initial_state(&self, _out: &mut [f64]) {}
+
+    /// Writes the derivatives of the auxiliary states; `ctx.accelerations` holds the bodies'
+    /// accelerations of this instant.
+    fn state_derivative(&self, _ctx: &ElementContext, _out: &mut [f64]) {}
 
     /// Whether the element can ever lock a relative rotation (stiction); sizes work space.
     fn can_lock(&self) -> bool {
