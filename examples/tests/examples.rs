@@ -2,7 +2,7 @@
 
 use approx::assert_relative_eq;
 use examples::cli::ExampleArgs;
-use examples::models::{epicyclic, lossy_gear, spur_gear};
+use examples::models::{backlash, epicyclic, lossy_gear, spur_gear};
 use examples::reference::{reference_dir, tube_compare, Trajectories};
 
 fn args(name: &str, quick: bool) -> ExampleArgs {
@@ -94,4 +94,18 @@ fn epicyclic_steady_state_obeys_willis_and_lossless_torques() {
     for name in epicyclic::CHANNELS {
         assert!(csv.signal(name).is_some(), "missing {name}");
     }
+}
+
+#[test]
+fn backlash_stays_in_the_reference_tube() {
+    let a = args("backlash", false);
+    let run = backlash::run(&a).unwrap();
+    assert_in_tube(
+        &a.out,
+        "backlash.csv",
+        backlash::REFERENCE,
+        &backlash::SIGNALS,
+    );
+    // The hybrid ODE has 21 contact crossings in 1 s (reference/README.md).
+    assert_eq!(run.events.len(), 21, "{:?}", run.statistics);
 }

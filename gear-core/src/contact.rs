@@ -6,6 +6,7 @@
 
 use nalgebra::Vector2;
 
+use crate::backlash::{self, FlankMode};
 use crate::error::{require_non_negative, GearError};
 use crate::kinematics::{MeshKinematics, WheelState};
 use crate::laws::{Compression, ForcingError, FrictionLaw, MeshState, StiffnessLaw};
@@ -18,29 +19,6 @@ pub struct Wrench {
     pub force: Vector2<f64>,
     /// Torque about the wheel centre, N·m.
     pub torque: f64,
-}
-
-/// Which flank pair carries the load, for a contact with clearance (backlash).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum FlankMode {
-    /// No flank in contact: ξ inside the clearance, the wheels move freely.
-    #[default]
-    Separated,
-    /// Drive flank in contact (ξ above the clearance, A pushes B forwards).
-    Drive,
-    /// Coast flank in contact (ξ below minus the clearance).
-    Coast,
-}
-
-impl FlankMode {
-    /// −1 coast, 0 separated, +1 drive (for the recorder).
-    pub fn as_number(self) -> f64 {
-        match self {
-            FlankMode::Separated => 0.0,
-            FlankMode::Drive => 1.0,
-            FlankMode::Coast => -1.0,
-        }
-    }
 }
 
 /// How the tooth friction acts at this instant (the friction state of the mesh element).
@@ -176,21 +154,16 @@ where
     /// The flank mode implied by the current state (used after located events).
     pub fn flank_mode(&self, a: &WheelState, b: &WheelState) -> Result<FlankMode, GearError> {
         let (kin, forcing) = self.kinematics(a, b)?;
-        let xi = kin.transmission + forcing;
-        let h = self.clearance_of(&kin);
-        Ok(if xi > h || (xi == h && kin.transmission_rate > 0.0) {
-            FlankMode::Drive
-        } else if xi < -h || (xi == -h && kin.transmission_rate < 0.0) {
-            FlankMode::Coast
-        } else {
-            FlankMode::Separated
-        })
+        Ok(backlash::flank_mode(
+            kin.transmission + forcing,
+            kin.transmission_rate,
+            self.clearance_of(&kin),
+        ))
     }
 
     /// Guard functions whose sign changes are the contact/separation events: ξ − h and ξ + h.
     pub fn guards(&self, eval: &MeshEvaluation) -> [f64; 2] {
-        let xi = eval.kinematics.transmission;
-        [xi - eval.clearance, xi + eval.clearance]
+        backlash::guards(eval.kinematics.transmission, eval.clearance)
     }
 
     fn clearance_of(&self, kin: &MeshKinematics) -> f64 {
@@ -248,27 +221,12 @@ where
         };
         // (F, dissipated power (F_n − F_elastic) dδ/dt of the damping).
         let (normal_force, damping_power) = if self.clearance {
-            // Dead zone ±h in front of the law; damping never pulls (MSL ElastoBacklash).
-            let sign = match mode {
-                FlankMode::Separated => 0.0,
-                FlankMode::Drive => 1.0,
-                FlankMode::Coast => -1.0,
-            };
-            let delta = sign * xi - clearance;
-            if sign == 0.0 || delta <= 0.0 {
-                (0.0, 0.0)
-            } else {
-                let rate = sign * xi_rate - g.clearance_slope * kin.centre_distance_rate;
-                let parts = self.stiffness.force(&compression(delta, rate));
-                let f = (parts.elastic + parts.damping.min(parts.elastic)).max(0.0);
-                (sign * f, (f - parts.elastic) * rate)
-            }
+            let clearance_rate = g.clearance_slope * kin.centre_distance_rate;
+            backlash::dead_zone_force(mode, xi, xi_rate, clearance, clearance_rate, |d, r| {
+                self.stiffness.force(&compression(d, r))
+            })
         } else {
-            // Both flanks in contact: a spring-damper through zero along the loaded flank.
-            let sign = if xi >= 0.0 { 1.0 } else { -1.0 };
-            let rate = sign * xi_rate;
-            let parts = self.stiffness.force(&compression(xi.abs(), rate));
-            (sign * (parts.elastic + parts.damping), parts.damping * rate)
+            backlash::bilateral_force(xi, xi_rate, |d, r| self.stiffness.force(&compression(d, r)))
         };
         let r_a = self.pair.wheel_a.base_radius + forcing.d_angle_a;
         let r_b = self.pair.kind.sign() * self.pair.wheel_b.base_radius + forcing.d_angle_b;

@@ -27,6 +27,7 @@
 //! ```
 #![deny(missing_docs)]
 
+pub mod backlash;
 pub mod catalogue;
 mod contact;
 mod error;
@@ -35,7 +36,8 @@ pub mod laws;
 mod pair;
 mod wheel;
 
-pub use contact::{FlankMode, FrictionMode, GearContact, MeshEvaluation, Wrench};
+pub use backlash::FlankMode;
+pub use contact::{FrictionMode, GearContact, MeshEvaluation, Wrench};
 pub use error::{require_finite, require_non_negative, require_positive, GearError};
 pub use kinematics::{MeshKinematics, WheelState};
 pub use laws::{

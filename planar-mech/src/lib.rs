@@ -56,7 +56,8 @@ mod tree;
 pub use body::{BodySpec, Joint, Motion, HOUSING};
 pub use elements::{
     AppliedForce, AppliedTorque, ChannelSpec, ElementContext, ForceElement, GearMesh, Loads, Motor,
-    RotationalSpringDamper, SlipState, StickSlip, TranslationalSpringDamper,
+    RotationalElastoBacklash, RotationalSpringDamper, SlipState, StickSlip,
+    TranslationalSpringDamper,
 };
 pub use error::{ElementError, ModelError, SimulationError};
 pub use model::{Model, ModelBuilder};

@@ -1,5 +1,6 @@
 //! One module per example: the model, its run, and the CSV it writes.
 
+pub mod backlash;
 pub mod epicyclic;
 pub mod lossy_gear;
 pub mod spur_gear;

@@ -5,6 +5,7 @@
 mod applied_load;
 mod gear_mesh;
 mod motor;
+mod rotational_elasto_backlash;
 mod rotational_spring_damper;
 mod stick_slip;
 mod translational_spring_damper;
@@ -12,6 +13,7 @@ mod translational_spring_damper;
 pub use applied_load::{AppliedForce, AppliedTorque};
 pub use gear_mesh::GearMesh;
 pub use motor::Motor;
+pub use rotational_elasto_backlash::RotationalElastoBacklash;
 pub use rotational_spring_damper::RotationalSpringDamper;
 pub use stick_slip::{SlipState, StickSlip};
 pub use translational_spring_damper::TranslationalSpringDamper;
