@@ -120,6 +120,17 @@ mod tests {
         assert_eq!(guards(0.0, h), [-h, h]);
     }
 
+    proptest::proptest! {
+        /// The contact never pulls, for any deflection, rate and clearance.
+        #[test]
+        fn never_pulls(xi in -1e-3f64..1e-3, rate in -10.0f64..10.0, h in 0.0f64..5e-4) {
+            let mode = flank_mode(xi, rate, h);
+            let (f, _) = dead_zone_force(mode, xi, rate, h, 0.0, linear(1e8, 1e5));
+            proptest::prop_assert!(f * mode.as_number() >= 0.0);
+            proptest::prop_assert!(f * xi >= 0.0, "force {} at deflection {}", f, xi);
+        }
+    }
+
     #[test]
     fn bilateral_is_a_spring_damper_through_zero() {
         let (f, p) = bilateral_force(-1e-6, 2.0, linear(1e6, 1e3));
