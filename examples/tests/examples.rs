@@ -2,7 +2,7 @@
 
 use approx::assert_relative_eq;
 use examples::cli::ExampleArgs;
-use examples::models::{backlash, epicyclic, lossy_gear, spur_gear};
+use examples::models::{backlash, bearing_friction, epicyclic, lossy_gear, spur_gear};
 use examples::reference::{reference_dir, tube_compare, Trajectories};
 
 fn args(name: &str, quick: bool) -> ExampleArgs {
@@ -108,4 +108,16 @@ fn backlash_stays_in_the_reference_tube() {
     );
     // The hybrid ODE has 21 contact crossings in 1 s (reference/README.md).
     assert_eq!(run.events.len(), 21, "{:?}", run.statistics);
+}
+
+#[test]
+fn bearing_friction_stays_in_the_reference_tube() {
+    let a = args("bearing", false);
+    bearing_friction::run(&a).unwrap();
+    assert_in_tube(
+        &a.out,
+        "bearing_friction.csv",
+        bearing_friction::REFERENCE,
+        &bearing_friction::SIGNALS,
+    );
 }

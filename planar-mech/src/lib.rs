@@ -46,6 +46,7 @@
 mod body;
 mod elements;
 mod error;
+mod mat_v4;
 mod model;
 mod run;
 mod signal;
@@ -55,8 +56,8 @@ mod tree;
 
 pub use body::{BodySpec, Joint, Motion, HOUSING};
 pub use elements::{
-    AppliedForce, AppliedTorque, ChannelSpec, ElementContext, ForceElement, GearMesh, Loads, Motor,
-    RotationalElastoBacklash, RotationalSpringDamper, SlipState, StickSlip,
+    AppliedForce, AppliedTorque, BearingFriction, ChannelSpec, ElementContext, ForceElement,
+    GearMesh, Loads, Motor, RotationalElastoBacklash, RotationalSpringDamper, SlipState, StickSlip,
     TranslationalSpringDamper,
 };
 pub use error::{ElementError, ModelError, SimulationError};

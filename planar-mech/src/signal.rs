@@ -62,6 +62,12 @@ pub enum Signal {
         /// The (time s, value) points.
         points: Vec<[f64; 2]>,
     },
+    /// y = Σ terms(t): the superposition of signals (a pulse train as a sum of steps, a ramp
+    /// plus a sine, …); derivatives and breakpoints are those of the terms, summed and merged.
+    Sum {
+        /// The signals added (at least one).
+        terms: Vec<Signal>,
+    },
 }
 
 impl Signal {
@@ -143,6 +149,19 @@ impl Signal {
                 }
                 Ok(())
             }
+            Signal::Sum { terms } => {
+                if terms.is_empty() {
+                    return Err(ModelError::invalid(
+                        format!("{field}.terms"),
+                        0.0,
+                        "at least one term",
+                    ));
+                }
+                for (i, term) in terms.iter().enumerate() {
+                    term.validate(&format!("{field}.terms[{i}]"))?;
+                }
+                Ok(())
+            }
         }
     }
 
@@ -189,6 +208,7 @@ impl Signal {
                 let (p0, p1) = (points[i - 1], points[i]);
                 p0[1] + (p1[1] - p0[1]) * (t - p0[0]) / (p1[0] - p0[0])
             }
+            Signal::Sum { terms } => terms.iter().map(|s| s.value(t)).sum(),
         }
     }
 
@@ -231,6 +251,7 @@ impl Signal {
                 let (p0, p1) = (points[i - 1], points[i]);
                 (p1[1] - p0[1]) / (p1[0] - p0[0])
             }
+            Signal::Sum { terms } => terms.iter().map(|s| s.derivative(t)).sum(),
         }
     }
 
@@ -247,6 +268,7 @@ impl Signal {
                 let w = 2.0 * std::f64::consts::PI * frequency;
                 -amplitude * w * w * (w * (t - start_time) + phase).sin()
             }
+            Signal::Sum { terms } => terms.iter().map(|s| s.second_derivative(t)).sum(),
             _ => 0.0,
         }
     }
@@ -262,6 +284,12 @@ impl Signal {
                 ..
             } => vec![*start_time, start_time + duration],
             Signal::Table { points } => points.iter().map(|p| p[0]).collect(),
+            Signal::Sum { terms } => {
+                let mut b: Vec<f64> = terms.iter().flat_map(Signal::breakpoints).collect();
+                b.sort_by(f64::total_cmp);
+                b.dedup();
+                b
+            }
         }
     }
 }
@@ -333,6 +361,80 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(e.contains("drive.value") && e.contains("NaN"), "{e}");
+    }
+
+    #[test]
+    fn sum_adds_values_derivatives_and_breakpoints() {
+        // A pulse of −2 from 1 s to 1.6 s plus a ramp and a sine.
+        let ramp = Signal::Ramp {
+            height: 3.0,
+            duration: 2.0,
+            offset: 1.0,
+            start_time: 0.5,
+        };
+        let sine = Signal::Sine {
+            amplitude: 0.5,
+            frequency: 2.0,
+            phase: 0.1,
+            offset: 0.0,
+            start_time: 0.0,
+        };
+        let pulse = [(1.0, -2.0), (1.6, 2.0)].map(|(start_time, height)| Signal::Step {
+            height,
+            offset: 0.0,
+            start_time,
+        });
+        let mut terms = vec![ramp.clone(), sine.clone()];
+        terms.extend(pulse.iter().cloned());
+        let sum = Signal::Sum { terms };
+        sum.validate("steer").unwrap();
+        for t in [0.0, 0.7, 1.0, 1.3, 1.6, 2.2, 3.0] {
+            let parts = [&ramp, &sine, &pulse[0], &pulse[1]];
+            let v: f64 = parts.iter().map(|s| s.value(t)).sum();
+            let d: f64 = parts.iter().map(|s| s.derivative(t)).sum();
+            let dd: f64 = parts.iter().map(|s| s.second_derivative(t)).sum();
+            assert_eq!(sum.value(t), v);
+            assert_eq!(sum.derivative(t), d);
+            assert_eq!(sum.second_derivative(t), dd);
+        }
+        assert_eq!(sum.value(1.3) - sum.value(0.99999), -2.0 + (ramp.value(1.3) - ramp.value(0.99999)) + (sine.value(1.3) - sine.value(0.99999)));
+        // Derivatives are consistent with the value away from the breakpoints.
+        let (t, h) = (1.9, 1e-6);
+        assert_relative_eq!(
+            sum.derivative(t),
+            (sum.value(t + h) - sum.value(t - h)) / (2.0 * h),
+            epsilon = 1e-6
+        );
+        assert_relative_eq!(
+            sum.second_derivative(t),
+            (sum.derivative(t + h) - sum.derivative(t - h)) / (2.0 * h),
+            epsilon = 1e-5
+        );
+        // Breakpoints merged, sorted and distinct (0 from the sine, 0.5 and 2.5 from the ramp).
+        assert_eq!(sum.breakpoints(), vec![0.0, 0.5, 1.0, 1.6, 2.5]);
+        // Round trip by kind, nested.
+        let json = serde_json::to_string(&sum).unwrap();
+        let back: Signal = serde_json::from_str(&json).unwrap();
+        assert_eq!(back, sum);
+    }
+
+    #[test]
+    fn sum_validates_terms_by_index() {
+        let e = Signal::Sum { terms: vec![] }
+            .validate("drive")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("drive.terms"), "{e}");
+        let bad = Signal::Sum {
+            terms: vec![Signal::constant(1.0), Signal::constant(f64::NAN)],
+        };
+        let e = bad.validate("drive").unwrap_err().to_string();
+        assert!(e.contains("drive.terms[1].value") && e.contains("NaN"), "{e}");
+        let s: Signal = serde_json::from_str(
+            r#"{"signal":"sum","terms":[{"signal":"constant","value":1},{"signal":"step","height":2,"start_time":1}]}"#,
+        )
+        .unwrap();
+        assert_eq!((s.value(0.5), s.value(1.5)), (1.0, 3.0));
     }
 
     #[test]

@@ -287,10 +287,11 @@ impl Dynamics {
 
     /// Solves (G Y) z = rhs in place for the active locks. A lock that cannot act (it only
     /// involves prescribed coordinates) gets z = 0; dependent locks (a closed loop of stuck
-    /// elements) make G Y singular and are regularised.
+    /// elements) make G Y singular and are regularised by 1e-12 of its largest diagonal (the
+    /// lock moments are then statically indeterminate; the held motion creeps at ~1e-10 rad/s).
     fn schur_solve(&mut self, rhs: &mut DVector<f64>) {
         let m = self.lock_count;
-        for regularisation in [0.0, 1e-9] {
+        for regularisation in [0.0, 1e-12] {
             let mut s = std::mem::take(&mut self.schur[m]);
             self.fill_schur(&mut s, rhs, regularisation);
             match Cholesky::new(s) {

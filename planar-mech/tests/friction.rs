@@ -359,3 +359,75 @@ fn chattering_is_detected_and_named() {
         e => panic!("{e}"),
     }
 }
+
+/// Bearing friction on both wheels and a stuck Coulomb mesh: three locks on two coordinates
+/// (dependent) hold the pair at rest; a larger torque breaks all of them loose together.
+#[test]
+fn coupled_stuck_elements() {
+    let build = |torque: f64| {
+        let a = pair(20, 40, false).nominal_centre_distance;
+        let mut m = ModelBuilder::new();
+        m.body(BodySpec::new(
+            "a",
+            0.5,
+            1e-3,
+            HOUSING,
+            Joint::revolute(0.0, 0.0),
+        ))
+        .body(BodySpec::new(
+            "b",
+            1.0,
+            4e-3,
+            HOUSING,
+            Joint::revolute(a, 0.0),
+        ))
+        .element(GearMesh::new(
+            "mesh",
+            "a",
+            "b",
+            friction_contact(Box::new(Coulomb::new(0.1, 1.0).unwrap()), K, D),
+        ))
+        .element(planar_mech::BearingFriction::new(
+            "bearing_a",
+            "a",
+            HOUSING,
+            vec![[0.0, 0.5]],
+            1.2,
+        ))
+        .element(planar_mech::BearingFriction::new(
+            "bearing_b",
+            "b",
+            HOUSING,
+            vec![[0.0, 0.5]],
+            1.2,
+        ))
+        .element(AppliedTorque::new(
+            "drive",
+            "a",
+            Signal::Ramp {
+                height: torque,
+                duration: 0.1,
+                offset: 0.0,
+                start_time: 0.0,
+            },
+        ));
+        run(m.build().unwrap(), 0.3, 1e-3)
+    };
+    let held = build(0.5);
+    let worst = held
+        .channel("a.w")
+        .unwrap()
+        .iter()
+        .fold(0.0f64, |m, w| m.max(w.abs()));
+    println!("held: max speed {worst:e}, events {:?}", held.events);
+    assert!(worst < 1e-9, "{worst}");
+    assert!(held
+        .channel("bearing_a.tau")
+        .unwrap()
+        .iter()
+        .all(|t| t.is_finite()));
+    let moving = build(5.0);
+    println!("driven: events {:?}", moving.events);
+    assert!(moving.last("a.w").unwrap() > 1.0);
+    assert_eq!(moving.last("bearing_a.mode").unwrap(), 1.0);
+}

@@ -5,9 +5,10 @@ use examples::cli::{Example, ExampleArgs};
 
 fn main() -> std::process::ExitCode {
     let args = ExampleArgs::parse();
-    let examples: [(&str, Example); 5] = [
+    let examples: [(&str, Example); 6] = [
         ("spur_gear", examples::models::spur_gear::run),
         ("backlash", examples::models::backlash::run),
+        ("bearing_friction", examples::models::bearing_friction::run),
         ("epicyclic", examples::models::epicyclic::run),
         ("lossy_gear_demo1", examples::models::lossy_gear::run_demo1),
         ("lossy_gear_demo3", examples::models::lossy_gear::run_demo3),

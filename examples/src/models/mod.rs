@@ -1,6 +1,7 @@
 //! One module per example: the model, its run, and the CSV it writes.
 
 pub mod backlash;
+pub mod bearing_friction;
 pub mod epicyclic;
 pub mod lossy_gear;
 pub mod spur_gear;

@@ -3,6 +3,7 @@
 //! wrenches to bodies, and may own a discrete mode with guard functions (hybrid element).
 
 mod applied_load;
+mod bearing_friction;
 mod gear_mesh;
 mod motor;
 mod rotational_elasto_backlash;
@@ -11,6 +12,7 @@ mod stick_slip;
 mod translational_spring_damper;
 
 pub use applied_load::{AppliedForce, AppliedTorque};
+pub use bearing_friction::BearingFriction;
 pub use gear_mesh::GearMesh;
 pub use motor::Motor;
 pub use rotational_elasto_backlash::RotationalElastoBacklash;

@@ -92,8 +92,12 @@ impl StickSlip {
         let next = match self.state {
             SlipState::Forward if w < -speed => SlipState::Stuck,
             SlipState::Backward if w > speed => SlipState::Stuck,
-            SlipState::Stuck if moment > limit_forward - slack => SlipState::Forward,
-            SlipState::Stuck if moment < -(limit_backward - slack) => SlipState::Backward,
+            SlipState::Stuck if moment > 0.0 && moment >= limit_forward - slack => {
+                SlipState::Forward
+            }
+            SlipState::Stuck if moment < 0.0 && -moment >= limit_backward - slack => {
+                SlipState::Backward
+            }
             s => s,
         };
         if next == self.state {
