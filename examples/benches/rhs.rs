@@ -7,8 +7,8 @@ use std::hint::black_box;
 use std::time::Instant;
 
 use gear_core::{
-    FlankMode, ForcingError, FrictionLaw, FrictionMode, GearContact, PairGeometry, StiffnessLaw,
-    WheelParameters, WheelState,
+    ForcingError, FrictionLaw, GearContact, MeshModes, PairGeometry, StiffnessLaw, WheelParameters,
+    WheelState,
 };
 use gear_elasticity::Linear;
 use gear_forcing::NoError;
@@ -70,24 +70,14 @@ fn main() {
     let contact_static = time_per_call(|| {
         black_box(
             static_contact
-                .evaluate(
-                    black_box(&sun),
-                    black_box(&planet),
-                    FlankMode::Drive,
-                    FrictionMode::Slip,
-                )
+                .evaluate(black_box(&sun), black_box(&planet), MeshModes::default())
                 .unwrap(),
         );
     });
     let contact_dyn = time_per_call(|| {
         black_box(
             dyn_contact
-                .evaluate(
-                    black_box(&sun),
-                    black_box(&planet),
-                    FlankMode::Drive,
-                    FrictionMode::Slip,
-                )
+                .evaluate(black_box(&sun), black_box(&planet), MeshModes::default())
                 .unwrap(),
         );
     });

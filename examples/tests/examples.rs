@@ -51,7 +51,15 @@ fn lossy_gear_demos_stay_in_the_reference_tubes() {
         &signals,
     );
     // MSL: backward at 0, stuck at 0.0805, forward at 0.1995, stuck at 0.3713, backward at 0.4645.
-    let times: Vec<f64> = run.events.iter().map(|e| e.time).collect();
+    let friction_modes = |run: &planar_mech::Run| -> Vec<planar_mech::Event> {
+        let modes = ["stuck", "forward", "backward"];
+        run.events
+            .iter()
+            .filter(|e| modes.contains(&e.mode))
+            .cloned()
+            .collect()
+    };
+    let times: Vec<f64> = friction_modes(&run).iter().map(|e| e.time).collect();
     for (t, expect) in times.iter().zip([0.0, 0.0805, 0.1995, 0.3713, 0.4645]) {
         assert!((t - expect).abs() < 1e-3, "{times:?}");
     }
@@ -63,13 +71,13 @@ fn lossy_gear_demos_stay_in_the_reference_tubes() {
         lossy_gear::REFERENCE_DEMO3,
         &signals,
     );
+    let events = friction_modes(&run);
     assert_eq!(
-        run.events.len(),
+        events.len(),
         1,
-        "sticks once at 0.02 s and stays stuck: {:?}",
-        run.events
+        "sticks once at 0.02 s and stays stuck: {events:?}"
     );
-    assert!((run.events[0].time - 0.02).abs() < 1e-4);
+    assert!((events[0].time - 0.02).abs() < 1e-4);
 }
 
 #[test]

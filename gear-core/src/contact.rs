@@ -36,6 +36,27 @@ pub enum FrictionMode {
     Stuck(f64),
 }
 
+/// The discrete state of a mesh, kept by the element and changed only at events.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MeshModes {
+    /// Flank in contact (meaningful with clearance).
+    pub flank: FlankMode,
+    /// How the friction acts.
+    pub friction: FrictionMode,
+    /// Load direction s (±1) the friction sees the load with (see `MeshState::normal_force`).
+    pub load_sign: f64,
+}
+
+impl Default for MeshModes {
+    fn default() -> Self {
+        Self {
+            flank: FlankMode::Drive,
+            friction: FrictionMode::Slip,
+            load_sign: 1.0,
+        }
+    }
+}
+
 /// Everything the contact computes at one instant.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MeshEvaluation {
@@ -182,10 +203,14 @@ where
         Ok((kin, f.distance))
     }
 
-    /// The largest friction force (N) the stuck mesh holds against motion in `direction`;
-    /// `None` when the friction law has no stiction.
+    /// The largest friction force (N) the stuck mesh holds against motion in `direction`,
+    /// with the true load |F| and driving wheel (not the hysteresis load direction: limits are
+    /// only compared at guards, where a kink does no harm); `None` without stiction.
     pub fn static_force(&self, eval: &MeshEvaluation, direction: f64) -> Option<f64> {
-        self.friction.static_force(&eval.mesh, direction)
+        let mut mesh = eval.mesh;
+        mesh.load_sign = if mesh.flank_force < 0.0 { -1.0 } else { 1.0 };
+        mesh.normal_force = mesh.flank_force.abs();
+        self.friction.static_force(&mesh, direction)
     }
 
     /// Whether the friction law has stiction (runs the Forward / Stuck / Backward machine).
@@ -193,15 +218,14 @@ where
         self.static_force(eval, 1.0).is_some()
     }
 
-    /// Forces, torques and mesh quantities at one instant; `mode` is the flank mode of a
-    /// contact with clearance (ignored without clearance), `friction` the friction state.
+    /// Forces, torques and mesh quantities at one instant, in the discrete state `modes`.
     pub fn evaluate(
         &self,
         a: &WheelState,
         b: &WheelState,
-        mode: FlankMode,
-        friction: FrictionMode,
+        modes: MeshModes,
     ) -> Result<MeshEvaluation, GearError> {
+        let (mode, friction) = (modes.flank, modes.friction);
         let mut kin = MeshKinematics::new(&self.pair, a, b, self.assembly_offset)?;
         let g = kin.geometry;
         let forcing = self
@@ -232,7 +256,8 @@ where
         let r_b = self.pair.kind.sign() * self.pair.wheel_b.base_radius + forcing.d_angle_b;
         let state = MeshState {
             flank_force: normal_force,
-            normal_force: normal_force.abs(),
+            normal_force: modes.load_sign * normal_force,
+            load_sign: modes.load_sign,
             pitch_line_speed: kin.pitch_line_speed,
             sliding_speed: kin.sliding_speed,
             direction: match friction {
@@ -294,8 +319,11 @@ mod tests {
     use crate::wheel::WheelParameters;
     use crate::{Compression, MeshState};
 
-    const DRIVE: FlankMode = FlankMode::Drive;
-    const SLIP: FrictionMode = FrictionMode::Slip;
+    const MODES: MeshModes = MeshModes {
+        flank: FlankMode::Drive,
+        friction: FrictionMode::Slip,
+        load_sign: 1.0,
+    };
     use approx::assert_relative_eq;
     use serde::{Deserialize, Serialize};
 
@@ -406,7 +434,7 @@ mod tests {
             let (ra, rb) = placed(a0, 0.0, 0.0, 0.0, internal);
             c.assemble_at(&ra, &rb).unwrap();
             let (wa, wb) = placed(a0, 2.5, 0.31, -0.12, internal);
-            let e = c.evaluate(&wa, &wb, DRIVE, SLIP).unwrap();
+            let e = c.evaluate(&wa, &wb, MODES).unwrap();
             assert!(e.normal_force.abs() > 0.0 && e.friction_force.abs() > 0.0);
             assert_relative_eq!(
                 (e.wheel_a.force + e.wheel_b.force).norm(),
@@ -435,10 +463,10 @@ mod tests {
             c.assemble_at(&ra, &rb).unwrap();
             let (wa, wb) = placed(a0, 0.7, 0.02, 0.01, internal);
             let energy = |a: &WheelState, b: &WheelState| {
-                let e = c.evaluate(a, b, DRIVE, SLIP).unwrap();
+                let e = c.evaluate(a, b, MODES).unwrap();
                 0.5 * e.normal_force * e.normal_force / 1e8
             };
-            let e = c.evaluate(&wa, &wb, DRIVE, SLIP).unwrap();
+            let e = c.evaluate(&wa, &wb, MODES).unwrap();
             let h = 1e-9;
             let grad = |f: &dyn Fn(f64) -> f64| (f(h) - f(-h)) / (2.0 * h);
             let d_phi_a = grad(&|d| {
@@ -503,7 +531,7 @@ mod tests {
                 c.assemble_at(&ra, &rb).unwrap();
                 // Turn A well into B so the drive flank is loaded despite the opened gap.
                 let (wa, wb) = placed(a, 0.0, 0.05, 0.0, internal);
-                let e = c.evaluate(&wa, &wb, DRIVE, SLIP).unwrap();
+                let e = c.evaluate(&wa, &wb, MODES).unwrap();
                 let k = if internal { -1.0 } else { 1.0 };
                 let expect = ((p.wheel_b.base_radius + k * p.wheel_a.base_radius) / a).acos();
                 let line = e.line_of_action();
@@ -525,7 +553,7 @@ mod tests {
         let (ra, rb) = placed(a0, 0.0, 0.0, 0.0, false);
         c.assemble_at(&ra, &rb).unwrap();
         let (wa, wb) = placed(a0, 0.0, 1e-4, 0.0, false);
-        let e = c.evaluate(&wa, &wb, DRIVE, SLIP).unwrap();
+        let e = c.evaluate(&wa, &wb, MODES).unwrap();
         let friction_power = -e.friction_force
             * e.kinematics.geometry.friction_lever
             * (wa.angular_velocity - wb.angular_velocity);

@@ -37,7 +37,7 @@ mod pair;
 mod wheel;
 
 pub use backlash::FlankMode;
-pub use contact::{FrictionMode, GearContact, MeshEvaluation, Wrench};
+pub use contact::{FrictionMode, GearContact, MeshEvaluation, MeshModes, Wrench};
 pub use error::{require_finite, require_non_negative, require_positive, GearError};
 pub use kinematics::{MeshKinematics, WheelState};
 pub use laws::{

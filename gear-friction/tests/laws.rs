@@ -3,8 +3,7 @@
 
 use approx::assert_relative_eq;
 use gear_core::{
-    FlankMode, FrictionLaw, FrictionMode, GearContact, MeshEvaluation, PairGeometry,
-    WheelParameters, WheelState,
+    FrictionLaw, GearContact, MeshEvaluation, MeshModes, PairGeometry, WheelParameters, WheelState,
 };
 use gear_elasticity::Linear;
 use gear_forcing::NoError;
@@ -45,7 +44,14 @@ fn worked(law: Box<dyn FrictionLaw>, torque_a: f64, speed_a: f64) -> MeshEvaluat
         ..Default::default()
     };
     contact
-        .evaluate(&wa, &wb, FlankMode::Drive, FrictionMode::Slip)
+        .evaluate(
+            &wa,
+            &wb,
+            MeshModes {
+                load_sign: if torque_a < 0.0 { -1.0 } else { 1.0 },
+                ..MeshModes::default()
+            },
+        )
         .unwrap()
 }
 

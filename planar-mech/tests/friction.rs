@@ -141,7 +141,10 @@ mod stiction {
             .iter()
             .chain(r.channel("b.w").unwrap())
             .fold(0.0f64, |m, w| m.max(w.abs()));
-        println!("max speed while stuck {worst:e}, events {:?}", r.events);
+        println!(
+            "max speed while stuck {worst:e}, events {:?}, {}",
+            r.events, r.statistics
+        );
         assert!(worst <= 1e-9, "{worst}");
         assert!(r.events.len() <= 2);
         assert!(r.channel("mesh.mode").unwrap().iter().all(|&m| m == 0.0));
@@ -221,6 +224,7 @@ fn regularized_approaches_coulomb() {
         !reference.events.is_empty(),
         "the Coulomb run should stick and slip"
     );
+    println!("coulomb: {}", reference.statistics);
     let error = |v0: f64| {
         let r = run(
             build(Box::new(Regularized::new(0.3, v0).unwrap())),

@@ -12,8 +12,13 @@ use crate::pair::{MeshGeometry, PairConstants};
 pub struct MeshState {
     /// Signed normal force F, N: positive on the drive flank (A pushes B forwards).
     pub flank_force: f64,
-    /// Magnitude of the normal (line-of-action) force |F_n|, N.
+    /// The load the friction acts with, s·F, N, where s = `load_sign` is the mesh's load
+    /// direction — a mode that flips only when s·F falls below −F_h (hysteresis). It equals
+    /// |F| except inside the band |F| < F_h around a load reversal, where it passes linearly
+    /// through zero (so friction ∝ load has no kink there).
     pub normal_force: f64,
+    /// The mesh's load direction s (±1).
+    pub load_sign: f64,
     /// Pitch-line (rolling) speed v_w = r_wA (ω_A − θ̇), m/s, signed.
     pub pitch_line_speed: f64,
     /// Mean sliding speed v_g = (ω_A − ω_B) ḡ, m/s, signed (ḡ = `geometry.friction_lever`).
@@ -43,9 +48,9 @@ pub enum DrivingWheel {
 
 impl MeshState {
     /// The driving wheel for relative motion in `direction` (sign of ω_A − ω_B): A drives when
-    /// the flank force and the motion have the same sign (A's power F r_bA (ω_A − θ̇) > 0).
+    /// the load direction and the motion have the same sign (A's power F r_bA (ω_A − θ̇) > 0).
     pub fn driving_wheel(&self, direction: f64) -> DrivingWheel {
-        if self.flank_force * direction >= 0.0 {
+        if self.load_sign * direction >= 0.0 {
             DrivingWheel::A
         } else {
             DrivingWheel::B

@@ -1,7 +1,8 @@
 //! The gear contact as a force element between two wheel bodies.
 
 use gear_core::{
-    FlankMode, ForcingError, FrictionLaw, FrictionMode, GearContact, MeshEvaluation, StiffnessLaw,
+    FlankMode, ForcingError, FrictionLaw, FrictionMode, GearContact, MeshEvaluation, MeshModes,
+    StiffnessLaw,
 };
 
 use super::stick_slip::{SlipState, StickSlip};
@@ -18,7 +19,10 @@ use crate::tree::{Anchor, BodyTable};
 ///   mode Separated / Drive / Coast (guards ξ ∓ h);
 /// - with a friction law that has stiction, the Forward / Stuck / Backward mode of the
 ///   relative rotation ω_A − ω_B ([`StickSlip`]); while stuck the friction moment is the lock
-///   moment solved with the accelerations (the tearing variable s_a of the paper).
+///   moment solved with the accelerations (the tearing variable s_a of the paper);
+/// - with stiction, also the load direction s = ±1 (which wheel drives):
+///   it flips when s·F falls below −F_h (hysteresis `load_threshold`, default 0.1 N), so the
+///   friction ∝ load passes through a load reversal without a kink.
 #[derive(Debug, Clone)]
 pub struct GearMesh<F = dyn FrictionLaw, S = dyn StiffnessLaw, E = dyn ForcingError>
 where
@@ -34,6 +38,8 @@ where
     clearance: bool,
     friction: Option<StickSlip>,
     speed_threshold: f64,
+    load_sign: Option<f64>,
+    load_threshold: f64,
 }
 
 impl<F, S, E> GearMesh<F, S, E>
@@ -53,12 +59,20 @@ where
             clearance: false,
             friction: None,
             speed_threshold: 1e-6,
+            load_sign: None,
+            load_threshold: 0.1,
         }
     }
 
     /// Sets the hysteresis w_small (rad/s) of the stick-slip guards (default 1e-6 rad/s).
     pub fn with_speed_threshold(mut self, speed_threshold: f64) -> Self {
         self.speed_threshold = speed_threshold;
+        self
+    }
+
+    /// Sets the hysteresis F_h (N) of the load direction (default 0.1 N).
+    pub fn with_load_threshold(mut self, load_threshold: f64) -> Self {
+        self.load_threshold = load_threshold;
         self
     }
 
@@ -87,7 +101,12 @@ where
             Some(SlipState::Backward) => FrictionMode::Backward,
             Some(SlipState::Stuck) => FrictionMode::Stuck(ctx.lock_moment),
         };
-        Ok(self.contact.evaluate(&a, &b, self.flank, friction)?)
+        let modes = MeshModes {
+            flank: self.flank,
+            friction,
+            load_sign: self.load_sign.unwrap_or(1.0),
+        };
+        Ok(self.contact.evaluate(&a, &b, modes)?)
     }
 
     /// Relative speed ω_A − ω_B (rad/s) and the static limits (N·m) forward and backward.
@@ -122,6 +141,13 @@ where
 
     fn bind(&mut self, bodies: &BodyTable) -> Result<(), ModelError> {
         self.contact.validate().map_err(|e| self.gear_error(e))?;
+        if !(self.load_threshold.is_finite() && self.load_threshold > 0.0) {
+            return Err(ModelError::invalid(
+                format!("{}.load_threshold", self.name),
+                self.load_threshold,
+                "finite and > 0",
+            ));
+        }
         if !(self.speed_threshold.is_finite() && self.speed_threshold > 0.0) {
             return Err(ModelError::invalid(
                 format!("{}.speed_threshold", self.name),
@@ -159,7 +185,14 @@ where
             .map_err(|e| self.gear_error(e))?;
         let e = self
             .contact
-            .evaluate(&a, &b, self.flank, FrictionMode::Slip)
+            .evaluate(
+                &a,
+                &b,
+                MeshModes {
+                    flank: self.flank,
+                    ..MeshModes::default()
+                },
+            )
             .map_err(|e| self.gear_error(e))?;
         self.friction = self.contact.has_stiction(&e).then(|| {
             StickSlip::new(
@@ -167,6 +200,12 @@ where
                 self.speed_threshold,
             )
         });
+        // With the stick-slip machine the load direction is a mode too (event-free laws stay
+        // event-free).
+        self.load_sign = self
+            .friction
+            .is_some()
+            .then_some(if e.mesh.flank_force < 0.0 { -1.0 } else { 1.0 });
         Ok(())
     }
 
@@ -228,7 +267,9 @@ where
     }
 
     fn guard_count(&self) -> usize {
-        2 * usize::from(self.clearance) + 2 * usize::from(self.friction.is_some())
+        2 * usize::from(self.clearance)
+            + 2 * usize::from(self.friction.is_some())
+            + usize::from(self.load_sign.is_some())
     }
 
     fn guards(&self, ctx: &ElementContext, out: &mut [f64]) {
@@ -241,6 +282,10 @@ where
         if let Some(f) = self.friction {
             let (w, forward, backward) = self.friction_terms(&e, ctx);
             out[i..i + 2].copy_from_slice(&f.guards(w, ctx.lock_moment, forward, backward));
+            i += 2;
+        }
+        if self.load_sign.is_some() {
+            out[i] = e.mesh.normal_force + self.load_threshold; // s·F + F_h
         }
     }
 
@@ -252,6 +297,13 @@ where
             if flank != self.flank {
                 self.flank = flank;
                 changed = Some(self.flank_name());
+            }
+        }
+        if let Some(s) = self.load_sign {
+            let e = self.evaluate(ctx).ok()?;
+            if e.mesh.normal_force <= -self.load_threshold * (1.0 - 1e-9) {
+                self.load_sign = Some(-s);
+                changed = Some("load reversed");
             }
         }
         if self.friction.is_some() {

@@ -67,19 +67,29 @@ impl StickSlip {
         }
     }
 
-    /// Guard values: sliding `[w ± w_small, 1]`, stuck `[M_max,f − M, M_max,b + M]`.
+    /// Guard values: sliding `[w ± w_small, 1]`, stuck `[M_max,f − M + ε, M_max,b + M + ε]`
+    /// with ε = 1e-12 (1 N·m + M_max,f + M_max,b): no guard starts at exactly zero, not even
+    /// for an unloaded stuck element whose limits and moment are all zero.
     pub fn guards(&self, w: f64, moment: f64, limit_forward: f64, limit_backward: f64) -> [f64; 2] {
+        let slack = Self::moment_slack(limit_forward, limit_backward);
         match self.state {
             SlipState::Forward => [w + self.speed_threshold, 1.0],
             SlipState::Backward => [w - self.speed_threshold, 1.0],
-            SlipState::Stuck => [limit_forward - moment, limit_backward + moment],
+            SlipState::Stuck => [
+                limit_forward - moment + slack,
+                limit_backward + moment + slack,
+            ],
         }
+    }
+
+    fn moment_slack(limit_forward: f64, limit_backward: f64) -> f64 {
+        1e-12 * (1.0 + limit_forward.abs() + limit_backward.abs())
     }
 
     /// The transition at an event; returns the new mode's name when it changed.
     ///
-    /// A located event puts its guard at zero to rounding, so the comparisons allow a
-    /// relative 1e-9: a guard that has reached its limit switches.
+    /// The stuck guards cross zero at M = M_max + ε; the switch happens beyond M_max + ε/2,
+    /// far outside rounding of the located crossing.
     pub fn update(
         &mut self,
         w: f64,
@@ -88,16 +98,12 @@ impl StickSlip {
         limit_backward: f64,
     ) -> Option<&'static str> {
         let speed = self.speed_threshold * (1.0 - 1e-9);
-        let slack = 1e-9 * (limit_forward.abs() + limit_backward.abs()) + f64::MIN_POSITIVE;
+        let slack = Self::moment_slack(limit_forward, limit_backward);
         let next = match self.state {
             SlipState::Forward if w < -speed => SlipState::Stuck,
             SlipState::Backward if w > speed => SlipState::Stuck,
-            SlipState::Stuck if moment > 0.0 && moment >= limit_forward - slack => {
-                SlipState::Forward
-            }
-            SlipState::Stuck if moment < 0.0 && -moment >= limit_backward - slack => {
-                SlipState::Backward
-            }
+            SlipState::Stuck if moment >= limit_forward + 0.5 * slack => SlipState::Forward,
+            SlipState::Stuck if -moment >= limit_backward + 0.5 * slack => SlipState::Backward,
             s => s,
         };
         if next == self.state {
