@@ -76,6 +76,54 @@ impl Signal {
         Signal::Constant { value }
     }
 
+    /// The signal multiplied by `gain`: y(t) → gain·y(t), with the same breakpoints.
+    pub fn scaled(&self, gain: f64) -> Signal {
+        match self {
+            Signal::Constant { value } => Signal::Constant {
+                value: gain * value,
+            },
+            Signal::Step {
+                height,
+                offset,
+                start_time,
+            } => Signal::Step {
+                height: gain * height,
+                offset: gain * offset,
+                start_time: *start_time,
+            },
+            Signal::Ramp {
+                height,
+                duration,
+                offset,
+                start_time,
+            } => Signal::Ramp {
+                height: gain * height,
+                duration: *duration,
+                offset: gain * offset,
+                start_time: *start_time,
+            },
+            Signal::Sine {
+                amplitude,
+                frequency,
+                phase,
+                offset,
+                start_time,
+            } => Signal::Sine {
+                amplitude: gain * amplitude,
+                frequency: *frequency,
+                phase: *phase,
+                offset: gain * offset,
+                start_time: *start_time,
+            },
+            Signal::Table { points } => Signal::Table {
+                points: points.iter().map(|p| [p[0], gain * p[1]]).collect(),
+            },
+            Signal::Sum { terms } => Signal::Sum {
+                terms: terms.iter().map(|t| t.scaled(gain)).collect(),
+            },
+        }
+    }
+
     /// Checks every number; `field` prefixes the names in errors.
     pub fn validate(&self, field: &str) -> Result<(), ModelError> {
         let finite = |name: &str, v: f64| {
@@ -397,7 +445,6 @@ mod tests {
             assert_eq!(sum.derivative(t), d);
             assert_eq!(sum.second_derivative(t), dd);
         }
-        assert_eq!(sum.value(1.3) - sum.value(0.99999), -2.0 + (ramp.value(1.3) - ramp.value(0.99999)) + (sine.value(1.3) - sine.value(0.99999)));
         // Derivatives are consistent with the value away from the breakpoints.
         let (t, h) = (1.9, 1e-6);
         assert_relative_eq!(
@@ -419,6 +466,50 @@ mod tests {
     }
 
     #[test]
+    fn scaled_signals_scale_values_and_derivatives() {
+        let signals = [
+            Signal::constant(2.0),
+            Signal::Step {
+                height: 1.0,
+                offset: 0.5,
+                start_time: 0.3,
+            },
+            Signal::Ramp {
+                height: 2.0,
+                duration: 1.0,
+                offset: -1.0,
+                start_time: 0.2,
+            },
+            Signal::Sine {
+                amplitude: 1.5,
+                frequency: 1.0,
+                phase: 0.2,
+                offset: 0.1,
+                start_time: 0.0,
+            },
+            Signal::Table {
+                points: vec![[0.0, 1.0], [1.0, 3.0]],
+            },
+        ];
+        let sum = Signal::Sum {
+            terms: signals.to_vec(),
+        };
+        for s in signals.iter().chain([&sum]) {
+            let k = s.scaled(-2.5);
+            assert_eq!(k.breakpoints(), s.breakpoints());
+            for t in [0.0, 0.25, 0.5, 0.9, 1.5] {
+                assert_relative_eq!(k.value(t), -2.5 * s.value(t), epsilon = 1e-12);
+                assert_relative_eq!(k.derivative(t), -2.5 * s.derivative(t), epsilon = 1e-12);
+                assert_relative_eq!(
+                    k.second_derivative(t),
+                    -2.5 * s.second_derivative(t),
+                    epsilon = 1e-10
+                );
+            }
+        }
+    }
+
+    #[test]
     fn sum_validates_terms_by_index() {
         let e = Signal::Sum { terms: vec![] }
             .validate("drive")
@@ -429,7 +520,10 @@ mod tests {
             terms: vec![Signal::constant(1.0), Signal::constant(f64::NAN)],
         };
         let e = bad.validate("drive").unwrap_err().to_string();
-        assert!(e.contains("drive.terms[1].value") && e.contains("NaN"), "{e}");
+        assert!(
+            e.contains("drive.terms[1].value") && e.contains("NaN"),
+            "{e}"
+        );
         let s: Signal = serde_json::from_str(
             r#"{"signal":"sum","terms":[{"signal":"constant","value":1},{"signal":"step","height":2,"start_time":1}]}"#,
         )

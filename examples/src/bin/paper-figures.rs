@@ -5,20 +5,25 @@ use examples::cli::{Example, ExampleArgs};
 
 fn main() -> std::process::ExitCode {
     let args = ExampleArgs::parse();
-    let examples: [(&str, Example); 6] = [
+    let examples: &[(&str, Example)] = &[
         ("spur_gear", examples::models::spur_gear::run),
         ("backlash", examples::models::backlash::run),
         ("bearing_friction", examples::models::bearing_friction::run),
         ("epicyclic", examples::models::epicyclic::run),
         ("lossy_gear_demo1", examples::models::lossy_gear::run_demo1),
         ("lossy_gear_demo3", examples::models::lossy_gear::run_demo3),
+        (
+            "dry_friction_wheel",
+            examples::models::dry_friction_wheel::run,
+        ),
+        ("two_track", examples::models::two_track::run),
     ];
     println!(
         "{:<18} {:>8} {:>10} {:>8} {:>8}  output",
         "example", "rows", "wall [s]", "steps", "events"
     );
     let mut failed = false;
-    for (name, run) in examples {
+    for &(name, run) in examples {
         let started = std::time::Instant::now();
         match run(&args) {
             Ok(r) => println!(

@@ -88,6 +88,7 @@ fn model(d: Demo) -> Result<Model, Box<dyn std::error::Error>> {
         Signal::Table { points } => Signal::Table {
             points: points.iter().map(|p| [p[0], -p[1]]).collect(),
         },
+        s @ Signal::Sum { .. } => s.scaled(-1.0),
     };
     let mut m = ModelBuilder::new();
     m.body(

@@ -2,9 +2,11 @@
 
 pub mod backlash;
 pub mod bearing_friction;
+pub mod dry_friction_wheel;
 pub mod epicyclic;
 pub mod lossy_gear;
 pub mod spur_gear;
+pub mod two_track;
 
 use gear_core::{GearContact, PairGeometry};
 use gear_elasticity::Linear;
