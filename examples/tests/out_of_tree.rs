@@ -1,0 +1,242 @@
+//! Out-of-tree use: a fresh crate outside the workspace, with path dependencies on our crates,
+//! defines its own friction law (typetag-registered under a namespaced name, with a catalogue
+//! entry), builds a spur pair with it, simulates and prints the steady pinion speed — proving
+//! the public API is enough (nothing needed is `pub(crate)`).
+//!
+//! The crate gets a copy of the workspace's Cargo.lock (the same dependency versions) and builds
+//! into the workspace's target directory with the workspace's dev profile, so it reuses the
+//! compiled dependencies: only the fresh crate itself is compiled (cargo releases its lock on
+//! the target directory before it runs the tests). `GEAR_OUT_OF_TREE_TARGET` overrides the
+//! target directory; a fresh one costs a full dependency build (about 2 min on 2 cores, against
+//! about 5 s when the dependencies are shared).
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+use gear_core::{PairGeometry, WheelParameters};
+
+const MAIN: &str = r##"//! A user's drive model with its own tooth-friction law.
+
+use gear_core::catalogue::{friction_laws, verify_round_trip, FrictionLawEntry};
+use gear_core::{FrictionLaw, GearContact, GearError, MeshState, PairGeometry, WheelParameters};
+use gear_elasticity::Linear;
+use gear_forcing::NoError;
+use planar_mech::{
+    simulate, AppliedTorque, BodySpec, GearMesh, Joint, ModelBuilder, Signal, SimulationOptions,
+    HOUSING,
+};
+use serde::{Deserialize, Serialize};
+
+/// Viscous tooth friction F_t = c |v_g| (N), c in N·s/m: the user's own law.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct SpeedDrag {
+    coefficient: f64,
+}
+
+#[typetag::serde(name = "my_drive::SpeedDrag")]
+impl FrictionLaw for SpeedDrag {
+    fn sliding_force(&self, mesh: &MeshState) -> f64 {
+        self.coefficient * mesh.sliding_speed.abs()
+    }
+
+    fn validate(&self) -> Result<(), GearError> {
+        gear_core::require_non_negative("coefficient", self.coefficient).map(|_| ())
+    }
+}
+
+gear_core::inventory::submit! {
+    FrictionLawEntry {
+        name: "my_drive::SpeedDrag",
+        summary: "viscous tooth friction F_t = c |v_g| (out-of-tree test)",
+        default: || Box::new(SpeedDrag { coefficient: 1e4 }),
+    }
+}
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let laws = friction_laws();
+    verify_round_trip(&laws)?;
+    for law in &laws {
+        println!("law {}", law.name);
+    }
+    // The law as a scenario file would name it.
+    let law: Box<dyn FrictionLaw> =
+        serde_json::from_str(r#"{"law": "my_drive::SpeedDrag", "coefficient": 1e4}"#)?;
+
+    let alpha = 20f64.to_radians();
+    let pinion = WheelParameters::external(20, 2e-3, alpha, 0.02).build("pinion")?;
+    let wheel = WheelParameters::external(40, 2e-3, alpha, 0.02).build("wheel")?;
+    let pair = PairGeometry::new(pinion, wheel)?;
+    let a = pair.nominal_centre_distance;
+    let stiffness = Linear::new(1e8 / 0.02, 2e3 / 0.02)?;
+    let contact = GearContact::new(pair, law, Box::new(stiffness), Box::new(NoError));
+
+    let mut m = ModelBuilder::new();
+    m.body(BodySpec::new("pinion", 0.2, 1e-4, HOUSING, Joint::revolute(0.0, 0.0)))
+        .body(BodySpec::new("wheel", 0.8, 4e-4, HOUSING, Joint::revolute(a, 0.0)))
+        .element(GearMesh::new("mesh", "pinion", "wheel", contact))
+        .element(AppliedTorque::new("drive", "pinion", Signal::constant(1.0)));
+    let options = SimulationOptions {
+        rtol: 1e-9,
+        atol: 1e-12,
+        ..SimulationOptions::new(0.05, 1e-3)
+    };
+    let run = simulate(m.build()?, &options)?;
+    let w = run.last("pinion.w").ok_or("no channel pinion.w")?;
+    println!("pinion.w {w:.12e}");
+    Ok(())
+}
+"##;
+
+/// The same pair, drive and law in closed form: at steady state the mesh does not deflect
+/// (ω_B = −ω_A r_bA / r_bB) and the drive power is the friction loss,
+/// τ ω_A = c v_g², v_g = (ω_A − ω_B) ḡ, so ω_A = τ / (c ḡ² (1 + r_bA / r_bB)²).
+fn expected_pinion_speed() -> f64 {
+    let alpha = 20f64.to_radians();
+    let pinion = WheelParameters::external(20, 2e-3, alpha, 0.02)
+        .build("pinion")
+        .unwrap();
+    let wheel = WheelParameters::external(40, 2e-3, alpha, 0.02)
+        .build("wheel")
+        .unwrap();
+    let pair = PairGeometry::new(pinion, wheel).unwrap();
+    let lever = pair
+        .at_centre_distance(pair.nominal_centre_distance)
+        .unwrap()
+        .friction_lever;
+    let ratio = pair.wheel_a.base_radius / pair.wheel_b.base_radius;
+    1.0 / (1e4 * lever * lever * (1.0 + ratio).powi(2))
+}
+
+/// A TOML basic string holding `path` (forward slashes, quotes escaped).
+fn toml_path(path: &Path) -> String {
+    format!(
+        "\"{}\"",
+        path.display()
+            .to_string()
+            .replace('\\', "/")
+            .replace('"', "\\\"")
+    )
+}
+
+fn manifest(workspace: &Path) -> String {
+    let dep = |name: &str| {
+        format!(
+            "{name} = {{ path = {} }}\n",
+            toml_path(&workspace.join(name))
+        )
+    };
+    let mut s = String::from(
+        "[package]\n\
+         name = \"my-drive\"\n\
+         version = \"0.1.0\"\n\
+         edition = \"2021\"\n\
+         publish = false\n\n\
+         # Its own workspace root, wherever the temp dir is.\n\
+         [workspace]\n\n\
+         [dependencies]\n",
+    );
+    for name in [
+        "gear-core",
+        "gear-elasticity",
+        "gear-forcing",
+        "planar-mech",
+    ] {
+        s.push_str(&dep(name));
+    }
+    s.push_str(
+        "serde = { version = \"1\", features = [\"derive\"] }\n\
+         serde_json = \"1\"\n\
+         typetag = \"0.2\"\n\n\
+         # The workspace's dev profile, so the compiled dependencies are shared.\n\
+         [profile.dev]\n\
+         opt-level = 1\n",
+    );
+    s
+}
+
+/// The target directory this test was built in, so the fresh crate reuses its dependencies:
+/// `GEAR_OUT_OF_TREE_TARGET`, else `CARGO_TARGET_DIR`, else the one holding this test binary
+/// (`<target>/<profile>/deps/out_of_tree-…`, recognised by cargo's `CACHEDIR.TAG`), else
+/// `<workspace>/target`.
+fn target_dir(workspace: &Path) -> PathBuf {
+    let from_env = ["GEAR_OUT_OF_TREE_TARGET", "CARGO_TARGET_DIR"]
+        .iter()
+        .find_map(std::env::var_os)
+        .map(PathBuf::from);
+    let from_exe = || {
+        let exe = std::env::current_exe().ok()?;
+        let target = exe.parent()?.parent()?.parent()?;
+        target
+            .join("CACHEDIR.TAG")
+            .is_file()
+            .then(|| target.to_path_buf())
+    };
+    from_env
+        .or_else(from_exe)
+        .unwrap_or_else(|| workspace.join("target"))
+}
+
+fn cargo_run(dir: &Path, target: &Path, offline: bool) -> Output {
+    let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
+    let mut cmd = Command::new(cargo);
+    cmd.arg("run").arg("--quiet");
+    if offline {
+        cmd.arg("--offline");
+    }
+    cmd.current_dir(dir)
+        .env("CARGO_TARGET_DIR", target)
+        .output()
+        .expect("could not start cargo")
+}
+
+#[test]
+fn a_fresh_crate_builds_and_simulates_a_spur_pair_with_its_own_law() {
+    let manifest_dir = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let workspace = manifest_dir.parent().expect("examples/ has a parent");
+    let dir = std::env::temp_dir().join(format!("gear-out-of-tree-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(dir.join("src")).unwrap();
+    std::fs::write(dir.join("Cargo.toml"), manifest(workspace)).unwrap();
+    std::fs::write(dir.join("src/main.rs"), MAIN).unwrap();
+    std::fs::copy(workspace.join("Cargo.lock"), dir.join("Cargo.lock")).unwrap();
+    let target = target_dir(workspace);
+
+    let started = std::time::Instant::now();
+    let mut out = cargo_run(&dir, &target, true);
+    let stderr = String::from_utf8_lossy(&out.stderr).to_string();
+    if !out.status.success() && stderr.contains("offline") {
+        // A dependency missing from the local registry cache: let cargo fetch it.
+        out = cargo_run(&dir, &target, false);
+    }
+    let stdout = String::from_utf8_lossy(&out.stdout).to_string();
+    let stderr = String::from_utf8_lossy(&out.stderr).to_string();
+    println!(
+        "cargo run in {} ({:.1} s, target {}):\n{stdout}{stderr}",
+        dir.display(),
+        started.elapsed().as_secs_f64(),
+        target.display()
+    );
+    assert!(out.status.success(), "the fresh crate failed: {stderr}");
+
+    // Its law is linked and listed (and only its own: it names no law crate of ours).
+    let laws: Vec<&str> = stdout
+        .lines()
+        .filter_map(|l| l.strip_prefix("law "))
+        .collect();
+    assert_eq!(laws, ["my_drive::SpeedDrag"]);
+    let w: f64 = stdout
+        .lines()
+        .find_map(|l| l.strip_prefix("pinion.w "))
+        .expect("no pinion.w line")
+        .trim()
+        .parse()
+        .unwrap();
+    let expected = expected_pinion_speed();
+    println!(
+        "steady pinion speed {w:.9} rad/s, closed form {expected:.9} rad/s, relative error {:.1e}",
+        (w - expected) / expected
+    );
+    assert!((w - expected).abs() < 1e-8 * expected, "{w} vs {expected}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
