@@ -17,6 +17,7 @@ fn main() -> std::process::ExitCode {
             examples::models::dry_friction_wheel::run,
         ),
         ("two_track", examples::models::two_track::run),
+        ("tvd_rig", examples::models::tvd_rig::run),
     ];
     println!(
         "{:<18} {:>8} {:>10} {:>8} {:>8}  output",

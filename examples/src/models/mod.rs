@@ -6,6 +6,7 @@ pub mod dry_friction_wheel;
 pub mod epicyclic;
 pub mod lossy_gear;
 pub mod spur_gear;
+pub mod tvd_rig;
 pub mod two_track;
 
 use gear_core::{GearContact, PairGeometry};
