@@ -11,6 +11,7 @@
 //! | `eccentricity` | [`Eccentricity`]: Δ_AB,0 = e sin(φ_w + φ₀ + ψ), one wheel's eccentricity |
 //! | `misalignment` | [`Misalignment`]: Δ_AB,0 = Δr sin ψ + Δt cos ψ, a constant centre offset |
 //! | `fourier` | [`Fourier`]: Δ_AB,0 = Σ a_k sin(k n φ_w + p_k), n = 1 or z_w |
+//! | `sum` | [`Sum`]: Δ_AB,0 = Σ Δ_i, several errors together |
 //! | `table` | [`Table`]: Δ_AB,0 = f(φ_w mod 2π), linear or periodic cubic interpolation |
 //!
 //! ## Example
@@ -36,6 +37,7 @@ mod eccentricity;
 mod fourier;
 mod misalignment;
 mod no_error;
+mod sum;
 mod table;
 #[cfg(test)]
 mod test_support;
@@ -45,6 +47,7 @@ pub use eccentricity::Eccentricity;
 pub use fourier::{Fourier, Order};
 pub use misalignment::Misalignment;
 pub use no_error::NoError;
+pub use sum::Sum;
 pub use table::{Interpolation, Table};
 pub use wheel_choice::Wheel;
 

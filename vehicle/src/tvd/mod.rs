@@ -10,6 +10,7 @@
 //! with k_TV = (1 + k)/(1 + a) (2.85 with the shipped parameters).
 
 mod assembly;
+mod car;
 mod configuration;
 mod error;
 pub mod ideal;
@@ -19,6 +20,7 @@ mod ravigneaux;
 mod spur_train;
 mod superimposing;
 
+pub use car::{paper_figures, TvdCarRun, TvdCarScenario, DIFF_MOTOR, MAIN_MOTOR};
 pub use configuration::{table1, MeshConfiguration};
 pub use error::TvdError;
 pub use parameters::{
@@ -27,6 +29,11 @@ pub use parameters::{
 };
 
 use planar_mech::ModelBuilder;
+
+// The shipped data files name friction and stiffness laws: keep their crates linked wherever
+// the drive is used (an unreferenced crate's registrations are dropped by the linker).
+use gear_elasticity as _;
+use gear_friction as _;
 
 use assembly::Assembly;
 

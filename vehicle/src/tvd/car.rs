@@ -1,0 +1,142 @@
+//! The paper's full model: the planar vehicle with the torque vectoring drive on its rear
+//! axle, elastic driveshafts, the main and differential motors (1 ms lag), free steering.
+
+use planar_mech::{Model, ModelBuilder, Motor, Signal, HOUSING};
+use serde::{Deserialize, Serialize};
+
+use super::configuration::MeshConfiguration;
+use super::error::TvdError;
+use super::parameters::TvdParameters;
+use super::{add_tvd, TvdPorts};
+use crate::maneuver::{DriveInput, Maneuver};
+use crate::names::DRIVES;
+use crate::parameters::VehicleParameters;
+use crate::{Driveshaft, SteeringInput, Vehicle};
+
+/// One run of the paper's vehicle: a mesh configuration, the driveshafts and the motor torques.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TvdCarRun {
+    /// The legend of the run (the paper's name of the configuration).
+    pub label: String,
+    /// The laws of all ten meshes (Table 1), forcing errors by mesh name.
+    pub configuration: MeshConfiguration,
+    /// Driveshafts (default: nominal, 1e4 N·m/rad and 10 N·m·s/rad).
+    #[serde(default)]
+    pub driveshaft: Driveshaft,
+    /// Main-motor reference torque, N·m.
+    pub main_motor: Signal,
+    /// Differential-motor reference torque, N·m.
+    pub diff_motor: Signal,
+    /// Initial forward speed, m/s (wheels rolling, drive turning accordingly).
+    #[serde(default)]
+    pub initial_speed: f64,
+}
+
+/// A figure's runs and its duration, read from a scenario file (`vehicle/data/figures/*.json`).
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TvdCarScenario {
+    /// Title of the figure set.
+    pub title: String,
+    /// Simulated time, s.
+    pub end_time: f64,
+    /// The runs compared in the figure.
+    pub runs: Vec<TvdCarRun>,
+}
+
+impl TvdCarScenario {
+    /// Parses a scenario; errors name the file, line and column.
+    pub fn from_json(file: &str, text: &str) -> Result<Self, TvdError> {
+        serde_json::from_str(text).map_err(|e| TvdError::Parse {
+            file: file.to_string(),
+            line: e.line(),
+            column: e.column(),
+            message: e.to_string(),
+        })
+    }
+}
+
+/// The names of the drive and motor parts of the car model.
+pub const MAIN_MOTOR: &str = "main_motor";
+/// The differential motor element.
+pub const DIFF_MOTOR: &str = "diff_motor";
+
+impl TvdCarRun {
+    /// The model: the default vehicle (1000 kg, 2.6 m, 1.45 m, rear-wheel drive) with free
+    /// steering and this run's driveshafts, the drive (prefix `tvd`) coupled to the vehicle's
+    /// drive outputs by the drive's unit couplings, and the two motors.
+    pub fn model(&self, drive: &TvdParameters) -> Result<(Model, TvdPorts), TvdError> {
+        let parameters = VehicleParameters {
+            driveshaft: self.driveshaft,
+            ..VehicleParameters::default()
+        };
+        let maneuver = Maneuver {
+            drive: DriveInput::External,
+            steering: SteeringInput::Free,
+            initial_speed: self.initial_speed,
+            ..Maneuver::default()
+        };
+        let mut m = ModelBuilder::new();
+        Vehicle::new(parameters, maneuver)
+            .add_to(&mut m)
+            .map_err(|e| TvdError::Model(e.into()))?;
+        let ports = add_tvd(&mut m, drive, &self.configuration, "tvd")?;
+        let c = drive.coupling;
+        for (output, name, drive_shaft) in [
+            (&ports.left_output, "tvd.coupling_left", DRIVES[0]),
+            (&ports.right_output, "tvd.coupling_right", DRIVES[1]),
+        ] {
+            m.element(planar_mech::RotationalSpringDamper::new(
+                name,
+                output,
+                drive_shaft,
+                c.stiffness,
+                c.damping,
+            ));
+        }
+        m.element(Motor::new(
+            MAIN_MOTOR,
+            &ports.main_motor_shaft,
+            HOUSING,
+            self.main_motor.clone(),
+            1e-3,
+        ))
+        .element(Motor::new(
+            DIFF_MOTOR,
+            &ports.diff_motor_shaft,
+            HOUSING,
+            self.diff_motor.clone(),
+            1e-3,
+        ));
+        Ok((m.build()?, ports))
+    }
+}
+
+/// The paper's figure scenarios shipped with the crate (`vehicle/data/figures/*.json`), as (file
+/// stem, scenario): nominal driveshafts (Fig. 11/12), stiff driveshafts (Fig. 13/14),
+/// eccentricity (Fig. 15/16).
+pub fn paper_figures() -> Result<Vec<(&'static str, TvdCarScenario)>, TvdError> {
+    [
+        (
+            "nominal_driveshafts",
+            include_str!("../../data/figures/nominal_driveshafts.json"),
+        ),
+        (
+            "stiff_driveshafts",
+            include_str!("../../data/figures/stiff_driveshafts.json"),
+        ),
+        (
+            "eccentricity",
+            include_str!("../../data/figures/eccentricity.json"),
+        ),
+    ]
+    .into_iter()
+    .map(|(stem, text)| {
+        Ok((
+            stem,
+            TvdCarScenario::from_json(&format!("vehicle/data/figures/{stem}.json"), text)?,
+        ))
+    })
+    .collect()
+}
