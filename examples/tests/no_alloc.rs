@@ -1,14 +1,22 @@
 //! The right-hand side and its Jacobian-vector product do not allocate.
 
 use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
 use std::sync::atomic::{AtomicUsize, Ordering};
 
 struct Counting;
 static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
 
+thread_local! {
+    /// Only the measuring thread counts (the test harness allocates on its own threads).
+    static COUNTING: Cell<bool> = const { Cell::new(false) };
+}
+
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        if COUNTING.with(Cell::get) {
+            ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        }
         unsafe { System.alloc(layout) }
     }
     unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
@@ -30,12 +38,14 @@ fn epicyclic_rhs_and_jvp_do_not_allocate() {
         .collect();
     dynamics.derivative(0.0, &x, &mut dx);
     dynamics.jacobian_vector(0.0, &x, &v, &mut jv);
+    COUNTING.with(|c| c.set(true));
     let before = ALLOCATIONS.load(Ordering::Relaxed);
     for i in 0..1000 {
         dynamics.derivative(1e-4 * i as f64, &x, &mut dx);
         dynamics.jacobian_vector(1e-4 * i as f64, &x, &v, &mut jv);
     }
     let after = ALLOCATIONS.load(Ordering::Relaxed);
+    COUNTING.with(|c| c.set(false));
     assert_eq!(
         after - before,
         0,
