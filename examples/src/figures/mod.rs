@@ -1,0 +1,7 @@
+//! The paper's figures as examples: each runs its model and writes `<figure>.csv`, `.png`
+//! and `.svg` (see [`crate::plot`]).
+
+pub mod fig05_epicyclic_geometry;
+pub mod fig10_motor_torques;
+pub mod involute_outline;
+pub mod mesh_phase;
