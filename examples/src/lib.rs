@@ -6,10 +6,13 @@
 #![deny(missing_docs)]
 
 pub mod cli;
+pub mod figures;
 pub mod models;
+pub mod plot;
 pub mod reference;
 
 // Name the law crates once so their registrations (typetag, catalogue) are linked.
 use gear_elasticity as _;
 use gear_forcing as _;
 use gear_friction as _;
+pub mod gearsim;

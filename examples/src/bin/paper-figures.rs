@@ -18,6 +18,14 @@ fn main() -> std::process::ExitCode {
         ),
         ("two_track", examples::models::two_track::run),
         ("tvd_rig", examples::models::tvd_rig::run),
+        (
+            "fig05_epicyclic_geometry",
+            examples::figures::fig05_epicyclic_geometry::run,
+        ),
+        (
+            "fig10_motor_torques",
+            examples::figures::fig10_motor_torques::run,
+        ),
     ];
     println!(
         "{:<18} {:>8} {:>10} {:>8} {:>8}  output",

@@ -89,34 +89,9 @@ pub fn run_configuration(
         ..SimulationOptions::new(end, 1e-3)
     };
     let mut run = simulate(model(config)?, &options)?;
-    for side in ["left", "right"] {
-        // The driveshaft's τ acts −τ on the wheel.
-        let tau: Vec<f64> = run
-            .channel(&format!("driveshaft_{side}.tau"))
-            .ok_or("no driveshaft torque")?
-            .iter()
-            .map(|t| -t)
-            .collect();
-        run.add_channel(&format!("wheel_{side}.tau"), "N.m", tau);
-    }
-    let mut columns = vec![
-        "main_motor.w",
-        "diff_motor.w",
-        "wheel_left.w",
-        "wheel_right.w",
-        "wheel_left.tau",
-        "wheel_right.tau",
-        "main_motor.tau",
-        "diff_motor.tau",
-    ];
-    let modes: Vec<String> = run
-        .channels
-        .iter()
-        .filter(|(n, _)| n.starts_with("tvd.") && n.ends_with(".mode"))
-        .map(|(n, _)| n.clone())
-        .collect();
-    columns.extend(modes.iter().map(String::as_str));
-    let pairs: Vec<(&str, &str)> = columns.iter().map(|c| (*c, *c)).collect();
+    add_wheel_torques(&mut run)?;
+    let columns = output_channels(&run);
+    let pairs: Vec<(&str, &str)> = columns.iter().map(|c| (c.as_str(), c.as_str())).collect();
     run.write_csv_channels(&args.out.join(file), &pairs)?;
     Ok(run)
 }
@@ -145,4 +120,44 @@ pub fn run(args: &ExampleArgs) -> Result<Run, Box<dyn std::error::Error>> {
         }
     }
     din.ok_or_else(|| "no DIN 3990 configuration".into())
+}
+
+/// Adds the channels `wheel_left.tau` and `wheel_right.tau` (N·m): the driveshaft torques on
+/// the wheels (a driveshaft's `tau` acts −τ on its second body, the wheel).
+pub fn add_wheel_torques(run: &mut Run) -> Result<(), Box<dyn std::error::Error>> {
+    for side in ["left", "right"] {
+        let tau: Vec<f64> = run
+            .channel(&format!("driveshaft_{side}.tau"))
+            .ok_or("no driveshaft torque")?
+            .iter()
+            .map(|t| -t)
+            .collect();
+        run.add_channel(&format!("wheel_{side}.tau"), "N.m", tau);
+    }
+    Ok(())
+}
+
+/// The channels of the rig's result files, in order: the motor and wheel speeds, the wheel
+/// torques (after [`add_wheel_torques`]), the motor torques and the friction mode of every
+/// contact (`tvd.<mesh>.mode`).
+pub fn output_channels(run: &Run) -> Vec<String> {
+    let mut columns: Vec<String> = [
+        "main_motor.w",
+        "diff_motor.w",
+        "wheel_left.w",
+        "wheel_right.w",
+        "wheel_left.tau",
+        "wheel_right.tau",
+        "main_motor.tau",
+        "diff_motor.tau",
+    ]
+    .map(String::from)
+    .into();
+    columns.extend(
+        run.channels
+            .iter()
+            .filter(|(n, _)| n.starts_with("tvd.") && n.ends_with(".mode"))
+            .map(|(n, _)| n.clone()),
+    );
+    columns
 }
