@@ -1,12 +1,14 @@
 //! # examples
 //!
 //! Runnable examples: each reproduces a published reference model or a figure of
-//! van der Linden & Tobolář (2015) from the library's parts. Every binary takes `--out DIR`
-//! (default `out/`) and `--quick`, writes `DIR/<example>.csv` and prints solver statistics.
+//! van der Linden & Tobolář (2015) from the library's parts. Every example binary takes
+//! `--out DIR` (default `out/`) and `--quick`, writes `DIR/<example>.csv` and prints solver
+//! statistics; `gearsim` runs scenario files (`docs/scenarios.md`).
 #![deny(missing_docs)]
 
 pub mod cli;
 pub mod figures;
+pub mod gearsim;
 pub mod models;
 pub mod plot;
 pub mod reference;
@@ -15,4 +17,3 @@ pub mod reference;
 use gear_elasticity as _;
 use gear_forcing as _;
 use gear_friction as _;
-pub mod gearsim;
