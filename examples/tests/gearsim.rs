@@ -4,6 +4,9 @@
 //! errors exit code 1 — and the plugin's Stribeck law runs from a scenario file and differs
 //! from plain Coulomb as its μ(v) predicts (issue 8, acceptance 1).
 
+#[path = "../../planar-mech/tests/support/mat_reader.rs"]
+mod mat_reader;
+
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
@@ -230,6 +233,32 @@ fn mat_format_writes_the_trajectory_layout() {
     // The next matrix is `name`.
     let second = 27 + 44;
     assert_eq!(&bytes[second + 20..second + 25], b"name\0");
+    // The whole file reads back as the CSV of the same scenario: names, units, values.
+    let vars = mat_reader::read_trajectory(&bytes);
+    let csv = run_ok(&scenarios_dir().join("spur_pair_coulomb.json"), &out, "csv");
+    let table = examples::reference::Trajectories::read(&csv).unwrap();
+    let header = std::fs::read_to_string(&csv).unwrap();
+    let units: Vec<&str> = header
+        .lines()
+        .next()
+        .unwrap()
+        .split(',')
+        .map(|h| h.split(" [").nth(1).unwrap_or("").trim_end_matches(']'))
+        .collect();
+    assert_eq!(vars.len(), table.names.len());
+    for (i, var) in vars.iter().enumerate() {
+        assert_eq!(var.name, table.names[i]);
+        assert_eq!(var.unit, units[i], "{}", var.name);
+        let column = &table.columns[i];
+        assert_eq!(var.values.len(), column.len(), "{}", var.name);
+        for (a, b) in var.values.iter().zip(column) {
+            assert!(
+                (a - b).abs() <= 1e-12 * b.abs().max(1.0),
+                "{}: {a} vs {b}",
+                var.name
+            );
+        }
+    }
 }
 
 /// Writes `text` as `dir/name.json`, runs it and checks exit code 2 and that stderr names the
