@@ -28,7 +28,7 @@ fn main() -> std::process::ExitCode {
         ),
     ];
     println!(
-        "{:<18} {:>8} {:>10} {:>8} {:>8}  output",
+        "{:<26} {:>8} {:>10} {:>8} {:>8}  output",
         "example", "rows", "wall [s]", "steps", "events"
     );
     let mut failed = false;
@@ -36,7 +36,7 @@ fn main() -> std::process::ExitCode {
         let started = std::time::Instant::now();
         match run(&args) {
             Ok(r) => println!(
-                "{name:<18} {:>8} {:>10.3} {:>8} {:>8}  {}",
+                "{name:<26} {:>8} {:>10.3} {:>8} {:>8}  {}",
                 r.time.len(),
                 started.elapsed().as_secs_f64(),
                 r.statistics.steps,
