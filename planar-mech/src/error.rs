@@ -50,6 +50,52 @@ impl ModelError {
             requirement,
         }
     }
+
+    /// `owner.field` must be finite and ≥ 0.
+    pub fn require_non_negative(owner: &str, field: &str, value: f64) -> Result<(), Self> {
+        Self::require(
+            owner,
+            field,
+            value,
+            value.is_finite() && value >= 0.0,
+            "finite and >= 0",
+        )
+    }
+
+    /// `owner.field` must be finite and > 0.
+    pub fn require_positive(owner: &str, field: &str, value: f64) -> Result<(), Self> {
+        Self::require(
+            owner,
+            field,
+            value,
+            value.is_finite() && value > 0.0,
+            "finite and > 0",
+        )
+    }
+
+    /// `owner.field` must be finite.
+    pub fn require_finite(owner: &str, field: &str, value: f64) -> Result<(), Self> {
+        Self::require(owner, field, value, value.is_finite(), "finite")
+    }
+
+    /// `owner.field` = `value` must satisfy `ok` (described by `requirement`).
+    pub fn require(
+        owner: &str,
+        field: &str,
+        value: f64,
+        ok: bool,
+        requirement: &'static str,
+    ) -> Result<(), Self> {
+        if ok {
+            Ok(())
+        } else {
+            Err(Self::invalid(
+                format!("{owner}.{field}"),
+                value,
+                requirement,
+            ))
+        }
+    }
 }
 
 /// A failure while an element evaluates its forces (inside the right-hand side).

@@ -40,6 +40,18 @@ pub struct BodyTable {
 }
 
 impl BodyTable {
+    /// The anchors of an element's two bodies, or an error naming `owner`.
+    pub fn resolve_pair(
+        &self,
+        owner: &str,
+        names: &[String; 2],
+    ) -> Result<[Anchor; 2], ModelError> {
+        Ok([
+            self.resolve(owner, &names[0])?,
+            self.resolve(owner, &names[1])?,
+        ])
+    }
+
     /// The anchor called `name` (`housing` or a body), or an error naming `owner`.
     pub fn resolve(&self, owner: &str, name: &str) -> Result<Anchor, ModelError> {
         if name == HOUSING {

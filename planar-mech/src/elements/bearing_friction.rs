@@ -113,17 +113,8 @@ impl ForceElement for BearingFriction {
                 "finite and >= 1",
             ));
         }
-        if !(self.speed_threshold.is_finite() && self.speed_threshold > 0.0) {
-            return Err(ModelError::invalid(
-                format!("{}.speed_threshold", self.name),
-                self.speed_threshold,
-                "finite and > 0",
-            ));
-        }
-        self.anchors = [
-            bodies.resolve(&self.name, &self.bodies[0])?,
-            bodies.resolve(&self.name, &self.bodies[1])?,
-        ];
+        ModelError::require_positive(&self.name, "speed_threshold", self.speed_threshold)?;
+        self.anchors = bodies.resolve_pair(&self.name, &self.bodies)?;
         Ok(())
     }
 

@@ -141,24 +141,9 @@ where
 
     fn bind(&mut self, bodies: &BodyTable) -> Result<(), ModelError> {
         self.contact.validate().map_err(|e| self.gear_error(e))?;
-        if !(self.load_threshold.is_finite() && self.load_threshold > 0.0) {
-            return Err(ModelError::invalid(
-                format!("{}.load_threshold", self.name),
-                self.load_threshold,
-                "finite and > 0",
-            ));
-        }
-        if !(self.speed_threshold.is_finite() && self.speed_threshold > 0.0) {
-            return Err(ModelError::invalid(
-                format!("{}.speed_threshold", self.name),
-                self.speed_threshold,
-                "finite and > 0",
-            ));
-        }
-        self.anchors = [
-            bodies.resolve(&self.name, &self.wheels[0])?,
-            bodies.resolve(&self.name, &self.wheels[1])?,
-        ];
+        ModelError::require_positive(&self.name, "load_threshold", self.load_threshold)?;
+        ModelError::require_positive(&self.name, "speed_threshold", self.speed_threshold)?;
+        self.anchors = bodies.resolve_pair(&self.name, &self.wheels)?;
         Ok(())
     }
 

@@ -59,24 +59,9 @@ impl ForceElement for Motor {
     fn bind(&mut self, bodies: &BodyTable) -> Result<(), ModelError> {
         self.reference
             .validate(&format!("{}.reference", self.name))?;
-        if !(self.time_constant.is_finite() && self.time_constant > 0.0) {
-            return Err(ModelError::invalid(
-                format!("{}.time_constant", self.name),
-                self.time_constant,
-                "finite and > 0",
-            ));
-        }
-        if !self.initial_torque.is_finite() {
-            return Err(ModelError::invalid(
-                format!("{}.initial_torque", self.name),
-                self.initial_torque,
-                "finite",
-            ));
-        }
-        self.anchors = [
-            bodies.resolve(&self.name, &self.bodies[0])?,
-            bodies.resolve(&self.name, &self.bodies[1])?,
-        ];
+        ModelError::require_positive(&self.name, "time_constant", self.time_constant)?;
+        ModelError::require_finite(&self.name, "initial_torque", self.initial_torque)?;
+        self.anchors = bodies.resolve_pair(&self.name, &self.bodies)?;
         Ok(())
     }
 

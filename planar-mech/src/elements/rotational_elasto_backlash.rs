@@ -81,25 +81,10 @@ impl ForceElement for RotationalElastoBacklash {
             ("damping", self.damping),
             ("backlash", self.backlash),
         ] {
-            if !(v.is_finite() && v >= 0.0) {
-                return Err(ModelError::invalid(
-                    format!("{}.{field}", self.name),
-                    v,
-                    "finite and >= 0",
-                ));
-            }
+            ModelError::require_non_negative(&self.name, field, v)?;
         }
-        if !self.rest_angle.is_finite() {
-            return Err(ModelError::invalid(
-                format!("{}.rest_angle", self.name),
-                self.rest_angle,
-                "finite",
-            ));
-        }
-        self.anchors = [
-            bodies.resolve(&self.name, &self.bodies[0])?,
-            bodies.resolve(&self.name, &self.bodies[1])?,
-        ];
+        ModelError::require_finite(&self.name, "rest_angle", self.rest_angle)?;
+        self.anchors = bodies.resolve_pair(&self.name, &self.bodies)?;
         Ok(())
     }
 

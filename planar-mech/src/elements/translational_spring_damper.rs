@@ -76,18 +76,9 @@ impl ForceElement for TranslationalSpringDamper {
             ("damping", self.damping),
             ("rest_length", self.rest_length),
         ] {
-            if !(v.is_finite() && v >= 0.0) {
-                return Err(ModelError::invalid(
-                    format!("{}.{field}", self.name),
-                    v,
-                    "finite and >= 0",
-                ));
-            }
+            ModelError::require_non_negative(&self.name, field, v)?;
         }
-        self.anchors = [
-            bodies.resolve(&self.name, &self.bodies[0])?,
-            bodies.resolve(&self.name, &self.bodies[1])?,
-        ];
+        self.anchors = bodies.resolve_pair(&self.name, &self.bodies)?;
         Ok(())
     }
 
