@@ -178,47 +178,42 @@ mod stiction {
     }
 }
 
+/// Wheels of 1e-3 and 4e-3 kg·m², a mesh with damping `d`, 5 sin(4πt) N·m on A and 1 N·m on B.
+fn sine_driven_pair(law: Box<dyn FrictionLaw>, d: f64) -> Model {
+    let a = pair(20, 40, false).nominal_centre_distance;
+    let sine = Signal::Sine {
+        amplitude: 5.0,
+        frequency: 2.0,
+        phase: 0.0,
+        offset: 0.0,
+        start_time: 0.0,
+    };
+    let mut m = ModelBuilder::new();
+    m.body(BodySpec::new(
+        "a",
+        0.5,
+        1e-3,
+        HOUSING,
+        Joint::revolute(0.0, 0.0),
+    ))
+    .body(BodySpec::new(
+        "b",
+        1.0,
+        4e-3,
+        HOUSING,
+        Joint::revolute(a, 0.0),
+    ))
+    .element(GearMesh::new("mesh", "a", "b", friction_contact(law, K, d)))
+    .element(AppliedTorque::new("drive", "a", sine))
+    .element(AppliedTorque::new("load", "b", Signal::constant(1.0)));
+    m.build().unwrap()
+}
+
 /// A sine-driven pair with a light load: the regularised law approaches the state machine as
 /// v0 shrinks, and produces no events.
 #[test]
 fn regularized_approaches_coulomb() {
-    let build = |law: Box<dyn FrictionLaw>| {
-        let a = pair(20, 40, false).nominal_centre_distance;
-        let mut m = ModelBuilder::new();
-        m.body(BodySpec::new(
-            "a",
-            0.5,
-            1e-3,
-            HOUSING,
-            Joint::revolute(0.0, 0.0),
-        ))
-        .body(BodySpec::new(
-            "b",
-            1.0,
-            4e-3,
-            HOUSING,
-            Joint::revolute(a, 0.0),
-        ))
-        .element(GearMesh::new(
-            "mesh",
-            "a",
-            "b",
-            friction_contact(law, K, 2e4),
-        ))
-        .element(AppliedTorque::new(
-            "drive",
-            "a",
-            Signal::Sine {
-                amplitude: 5.0,
-                frequency: 2.0,
-                phase: 0.0,
-                offset: 0.0,
-                start_time: 0.0,
-            },
-        ))
-        .element(AppliedTorque::new("load", "b", Signal::constant(1.0)));
-        m.build().unwrap()
-    };
+    let build = |law: Box<dyn FrictionLaw>| sine_driven_pair(law, 2e4);
     let reference = run(build(Box::new(Coulomb::new(0.3, 1.0).unwrap())), 0.5, 1e-3);
     assert!(
         !reference.events.is_empty(),
@@ -249,43 +244,10 @@ fn regularized_approaches_coulomb() {
 /// Input work = Δ kinetic + Δ elastic energy + friction and damping losses, with stuck phases.
 #[test]
 fn energy_balance_with_friction() {
-    let a = pair(20, 40, false).nominal_centre_distance;
     let (j_a, j_b) = (1e-3, 4e-3);
-    let mut m = ModelBuilder::new();
-    m.body(BodySpec::new(
-        "a",
-        0.5,
-        j_a,
-        HOUSING,
-        Joint::revolute(0.0, 0.0),
-    ))
-    .body(BodySpec::new(
-        "b",
-        1.0,
-        j_b,
-        HOUSING,
-        Joint::revolute(a, 0.0),
-    ))
-    .element(GearMesh::new(
-        "mesh",
-        "a",
-        "b",
-        friction_contact(Box::new(Coulomb::new(0.3, 1.2).unwrap()), K, 2e3),
-    ))
-    .element(AppliedTorque::new(
-        "drive",
-        "a",
-        Signal::Sine {
-            amplitude: 5.0,
-            frequency: 2.0,
-            phase: 0.0,
-            offset: 0.0,
-            start_time: 0.0,
-        },
-    ))
-    .element(AppliedTorque::new("load", "b", Signal::constant(1.0)));
+    let model = sine_driven_pair(Box::new(Coulomb::new(0.3, 1.2).unwrap()), 2e3);
     let r = simulate(
-        m.build().unwrap(),
+        model,
         &SimulationOptions {
             rtol: 1e-10,
             atol: 1e-13,
