@@ -16,6 +16,7 @@
 //! | `niemann_winter` | [`NiemannWinter`]: Schlenk μ_mz | yes |
 //! | `regularized` | [`Regularized`]: F_μ tanh(\|v\|/v0), paper Eq. 1 | no |
 //! | `loss_table` | [`LossTable`]: MSL LossyGear table | yes |
+//! | `smoothed` | [`Smoothed`]: any law × tanh(\|v\|/v0) | no |
 //!
 //! ## Example
 //!
@@ -40,6 +41,7 @@ mod lubricant;
 mod niemann_winter;
 mod no_friction;
 mod regularized;
+mod smoothed;
 mod validate;
 mod viscous;
 
@@ -52,4 +54,5 @@ pub use lubricant::Lubricant;
 pub use niemann_winter::NiemannWinter;
 pub use no_friction::NoFriction;
 pub use regularized::Regularized;
+pub use smoothed::Smoothed;
 pub use viscous::{Viscous, ViscousSpeed};

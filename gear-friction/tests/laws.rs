@@ -149,6 +149,7 @@ fn event_free_laws_have_no_stiction() {
         Box::new(NoFriction) as Box<dyn FrictionLaw>,
         Box::new(Viscous::default()),
         Box::new(Regularized::default()),
+        Box::new(Smoothed::default()),
     ] {
         assert!(law.static_force(&e.mesh, 1.0).is_none());
     }
@@ -161,6 +162,61 @@ fn event_free_laws_have_no_stiction() {
     ] {
         assert!(law.static_force(&e.mesh, 1.0).is_some());
     }
+}
+
+/// Smoothed(base): the base law's sliding force times tanh(|v_g|/v0) — the base force at
+/// speed, tanh(1) of it at v_g = v0, zero at standstill; with base = Coulomb(μ) it is the
+/// paper's Eq. (1), the `regularized` law.
+#[test]
+fn smoothed_fades_the_base_law_out_below_the_reference_speed() {
+    let base = FixedEfficiency::new(0.97, 0.97).unwrap();
+    let fast = worked(Box::new(base), 100.0, omega());
+    let slow_base = worked(Box::new(base), 100.0, 1e-3 * omega());
+    let v0 = slow_base.mesh.sliding_speed.abs(); // the sliding speed at 1e-3 × ω_A
+    let smoothed = |base: Box<dyn FrictionLaw>| Box::new(Smoothed::new(base, v0).unwrap());
+    let at_speed = worked(smoothed(Box::new(base)), 100.0, omega());
+    assert_relative_eq!(
+        at_speed.friction_force,
+        fast.friction_force,
+        max_relative = 1e-12
+    );
+    let slow = worked(smoothed(Box::new(base)), 100.0, 1e-3 * omega());
+    assert_relative_eq!(
+        slow.friction_force,
+        slow_base.friction_force * 1f64.tanh(),
+        max_relative = 1e-9
+    );
+    assert_eq!(
+        worked(smoothed(Box::new(base)), 100.0, 0.0).friction_force,
+        0.0
+    );
+    let coulomb = worked(
+        smoothed(Box::new(Coulomb::new(0.05, 1.0).unwrap())),
+        100.0,
+        1e-3 * omega(),
+    );
+    let eq1 = worked(
+        Box::new(Regularized::new(0.05, v0).unwrap()),
+        100.0,
+        1e-3 * omega(),
+    );
+    assert_relative_eq!(
+        coulomb.friction_force,
+        eq1.friction_force,
+        max_relative = 1e-12
+    );
+    let e = Smoothed::new(Box::new(base), -1.0).unwrap_err().to_string();
+    assert!(e.contains("reference_speed") && e.contains("-1"), "{e}");
+    let e = Smoothed::new(
+        Box::new(Coulomb {
+            mu: -0.1,
+            ..Coulomb::default()
+        }),
+        1e-3,
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("mu"), "{e}");
 }
 
 #[test]
