@@ -2,6 +2,7 @@
 
 use clap::Parser;
 use examples::cli::{Example, ExampleArgs};
+use examples::figures::car_figures::{FIG11, FIG12, FIG13, FIG14, FIG15, FIG16};
 
 fn main() -> std::process::ExitCode {
     let args = ExampleArgs::parse();
@@ -26,9 +27,15 @@ fn main() -> std::process::ExitCode {
             "fig10_motor_torques",
             examples::figures::fig10_motor_torques::run,
         ),
+        ("fig11_wheel_torque", |a| FIG11.run(a)),
+        ("fig12_diff_motor_speed", |a| FIG12.run(a)),
+        ("fig13_wheel_torque_stiff", |a| FIG13.run(a)),
+        ("fig14_diff_motor_speed_stiff", |a| FIG14.run(a)),
+        ("fig15_wheel_torque_eccentricity", |a| FIG15.run(a)),
+        ("fig16_diff_motor_speed_eccentricity", |a| FIG16.run(a)),
     ];
     println!(
-        "{:<26} {:>8} {:>10} {:>8} {:>8}  output",
+        "{:<36} {:>8} {:>10} {:>8} {:>8}  output",
         "example", "rows", "wall [s]", "steps", "events"
     );
     let mut failed = false;
@@ -36,7 +43,7 @@ fn main() -> std::process::ExitCode {
         let started = std::time::Instant::now();
         match run(&args) {
             Ok(r) => println!(
-                "{name:<26} {:>8} {:>10.3} {:>8} {:>8}  {}",
+                "{name:<36} {:>8} {:>10.3} {:>8} {:>8}  {}",
                 r.time.len(),
                 started.elapsed().as_secs_f64(),
                 r.statistics.steps,

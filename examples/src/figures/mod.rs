@@ -1,7 +1,10 @@
 //! The paper's figures as examples: each runs its model and writes `<figure>.csv`, `.png`
 //! and `.svg` (see [`crate::plot`]).
 
+pub mod car_figures;
+pub mod car_runs;
 pub mod fig05_epicyclic_geometry;
 pub mod fig10_motor_torques;
 pub mod involute_outline;
+pub mod measures;
 pub mod mesh_phase;
