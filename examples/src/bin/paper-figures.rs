@@ -1,8 +1,11 @@
-//! Runs every example and prints a table of what each produced (the README's main command).
+//! Runs every example and prints a table of what each produced, with a progress bar (the
+//! README's main command). The car figures share their simulations: Fig. 11/12, 13/14 and
+//! 15/16 run each scenario once.
 
 use clap::Parser;
 use examples::cli::{Example, ExampleArgs};
 use examples::figures::car_figures::{FIG11, FIG12, FIG13, FIG14, FIG15, FIG16};
+use indicatif::{ProgressBar, ProgressStyle};
 
 fn main() -> std::process::ExitCode {
     let args = ExampleArgs::parse();
@@ -34,28 +37,35 @@ fn main() -> std::process::ExitCode {
         ("fig15_wheel_torque_eccentricity", |a| FIG15.run(a)),
         ("fig16_diff_motor_speed_eccentricity", |a| FIG16.run(a)),
     ];
-    println!(
+    let progress = ProgressBar::new(examples.len() as u64).with_style(
+        ProgressStyle::with_template("{bar:40} {pos}/{len} {elapsed} {msg}")
+            .unwrap_or_else(|_| ProgressStyle::default_bar()),
+    );
+    progress.println(format!(
         "{:<36} {:>8} {:>10} {:>8} {:>8}  output",
         "example", "rows", "wall [s]", "steps", "events"
-    );
+    ));
     let mut failed = false;
     for &(name, run) in examples {
+        progress.set_message(name);
         let started = std::time::Instant::now();
         match run(&args) {
-            Ok(r) => println!(
+            Ok(r) => progress.println(format!(
                 "{name:<36} {:>8} {:>10.3} {:>8} {:>8}  {}",
                 r.time.len(),
                 started.elapsed().as_secs_f64(),
                 r.statistics.steps,
                 r.events.len(),
                 args.out.join(format!("{name}.csv")).display()
-            ),
+            )),
             Err(e) => {
-                eprintln!("{name}: {e}");
+                progress.println(format!("{name}: {e}"));
                 failed = true;
             }
         }
+        progress.inc(1);
     }
+    progress.finish_with_message("done");
     if failed {
         std::process::ExitCode::FAILURE
     } else {
