@@ -169,7 +169,10 @@ mod tests {
         });
         let s = u.oscillation(0.2, 1.0, 2.0);
         assert!((s - 2f64.sqrt()).abs() < 1e-2, "{s}");
-        assert!((u.peak_rate(1.0, 2.0) - (10.0 + 200.0 * std::f64::consts::PI)).abs() < 1.0);
+        // Peak slope 10 + 2·2π·50; differences of 20 samples per period see it 1.6 % lower.
+        let peak = 10.0 + 200.0 * std::f64::consts::PI;
+        let got = u.peak_rate(1.0, 2.0);
+        assert!((got / peak - 1.0).abs() < 2e-2, "{got} vs {peak}");
     }
 
     #[test]
