@@ -43,7 +43,8 @@ pub struct MeshModes {
     pub flank: FlankMode,
     /// How the friction acts.
     pub friction: FrictionMode,
-    /// Load direction s (±1) the friction sees the load with (see `MeshState::normal_force`).
+    /// Load direction s (±1) the friction sees the load with in the Forward / Stuck / Backward
+    /// modes (see `MeshState::normal_force`); the event-free `Slip` mode uses sign F.
     pub load_sign: f64,
 }
 
@@ -254,10 +255,17 @@ where
         };
         let r_a = self.pair.wheel_a.base_radius + forcing.d_angle_a;
         let r_b = self.pair.kind.sign() * self.pair.wheel_b.base_radius + forcing.d_angle_b;
+        // Event-free friction (Slip) sees the true load |F|; the state machine's modes see the
+        // load direction s of `modes` (s·F, linear through a reversal).
+        let load_sign = match friction {
+            FrictionMode::Slip if normal_force < 0.0 => -1.0,
+            FrictionMode::Slip => 1.0,
+            _ => modes.load_sign,
+        };
         let state = MeshState {
             flank_force: normal_force,
-            normal_force: modes.load_sign * normal_force,
-            load_sign: modes.load_sign,
+            normal_force: load_sign * normal_force,
+            load_sign,
             pitch_line_speed: kin.pitch_line_speed,
             sliding_speed: kin.sliding_speed,
             direction: match friction {

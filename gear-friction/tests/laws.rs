@@ -15,6 +15,17 @@ const K: f64 = 1e9;
 
 /// z 20/40, m 2 mm, 20°, b 20 mm; T₁ = 100 N·m at n₁ = 3000 1/min (wheel A drives).
 fn worked(law: Box<dyn FrictionLaw>, torque_a: f64, speed_a: f64) -> MeshEvaluation {
+    let sign = if torque_a < 0.0 { -1.0 } else { 1.0 };
+    worked_with_load_sign(law, torque_a, speed_a, sign)
+}
+
+/// [`worked`] with the modes' load direction `load_sign` (which need not match the torque).
+fn worked_with_load_sign(
+    law: Box<dyn FrictionLaw>,
+    torque_a: f64,
+    speed_a: f64,
+    load_sign: f64,
+) -> MeshEvaluation {
     let alpha = 20f64.to_radians();
     let pair = PairGeometry::new(
         WheelParameters::external(20, 2e-3, alpha, 0.02)
@@ -48,7 +59,7 @@ fn worked(law: Box<dyn FrictionLaw>, torque_a: f64, speed_a: f64) -> MeshEvaluat
             &wa,
             &wb,
             MeshModes {
-                load_sign: if torque_a < 0.0 { -1.0 } else { 1.0 },
+                load_sign,
                 ..MeshModes::default()
             },
         )
@@ -217,6 +228,25 @@ fn smoothed_fades_the_base_law_out_below_the_reference_speed() {
     .unwrap_err()
     .to_string();
     assert!(e.contains("mu"), "{e}");
+}
+
+/// An event-free law on a coast-loaded mesh (F < 0) sees the load |F| whatever the modes'
+/// load direction says: its friction opposes the sliding and dissipates.
+#[test]
+fn event_free_laws_dissipate_on_the_coast_flank() {
+    for law in [
+        Box::new(Regularized::default()) as Box<dyn FrictionLaw>,
+        Box::new(Smoothed::default()),
+        Box::new(Smoothed::new(Box::new(Din3990::default()), 1e-3).unwrap()),
+    ] {
+        let e = worked_with_load_sign(law, -100.0, omega(), 1.0);
+        assert!(
+            e.normal_force < 0.0 && e.mesh.normal_force > 0.0,
+            "{:?}",
+            e.mesh
+        );
+        assert!(e.loss_power > 0.0, "{:?}", e);
+    }
 }
 
 #[test]
