@@ -36,6 +36,14 @@ pub enum FrictionMode {
     Stuck(f64),
 }
 
+/// Load scale F_h (N) below which event-free friction sees a smoothed load magnitude:
+/// s·F with s = tanh(F/F_h) instead of |F|, so friction ∝ load has no kink at a load reversal.
+/// Above 2 F_h the load is |F| within 4 % (within 1e-9 above 11 F_h). 100 N is small against
+/// the loads of a loaded mesh (kN) and large against the ≈ 0.01 N of an idling one: with
+/// F_h = 10 N the idling superimposing gear of the TVD slows the car ≈ 1000× (Newton
+/// failures; docs/decisions.md §13).
+pub const EVENT_FREE_LOAD_SMOOTHING: f64 = 100.0;
+
 /// The discrete state of a mesh, kept by the element and changed only at events.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MeshModes {
@@ -44,7 +52,8 @@ pub struct MeshModes {
     /// How the friction acts.
     pub friction: FrictionMode,
     /// Load direction s (±1) the friction sees the load with in the Forward / Stuck / Backward
-    /// modes (see `MeshState::normal_force`); the event-free `Slip` mode uses sign F.
+    /// modes (see `MeshState::normal_force`); the event-free `Slip` mode uses tanh(F/F_h)
+    /// ([`EVENT_FREE_LOAD_SMOOTHING`]).
     pub load_sign: f64,
 }
 
@@ -255,11 +264,11 @@ where
         };
         let r_a = self.pair.wheel_a.base_radius + forcing.d_angle_a;
         let r_b = self.pair.kind.sign() * self.pair.wheel_b.base_radius + forcing.d_angle_b;
-        // Event-free friction (Slip) sees the true load |F|; the state machine's modes see the
-        // load direction s of `modes` (s·F, linear through a reversal).
+        // Event-free friction (Slip) sees the load |F|, smoothed within ±F_h of a reversal
+        // (s = tanh(F/F_h), so s·F has no kink); the state machine's modes see the load
+        // direction s of `modes` (s·F, linear through a reversal).
         let load_sign = match friction {
-            FrictionMode::Slip if normal_force < 0.0 => -1.0,
-            FrictionMode::Slip => 1.0,
+            FrictionMode::Slip => (normal_force / EVENT_FREE_LOAD_SMOOTHING).tanh(),
             _ => modes.load_sign,
         };
         let state = MeshState {

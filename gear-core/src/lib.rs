@@ -37,7 +37,9 @@ mod pair;
 mod wheel;
 
 pub use backlash::FlankMode;
-pub use contact::{FrictionMode, GearContact, MeshEvaluation, MeshModes, Wrench};
+pub use contact::{
+    FrictionMode, GearContact, MeshEvaluation, MeshModes, Wrench, EVENT_FREE_LOAD_SMOOTHING,
+};
 pub use error::{require_finite, require_non_negative, require_positive, GearError};
 pub use kinematics::{MeshKinematics, WheelState};
 pub use laws::{

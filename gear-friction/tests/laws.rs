@@ -143,14 +143,15 @@ fn fixed_efficiency_both_power_directions() {
 #[test]
 fn loss_table_reproduces_lossy_gear_quadrants() {
     // τ_loss = (1 − η_mf1) τ_a + τ_bf1 when A drives: output referred to A = η τ_a − τ_bf1.
+    // (Slip mode sees s·F, s = tanh(F/F_h): at F ≈ 1 kN within 1e-9 of F.)
     let law = LossTable::new(vec![[0.0, 0.8, 0.7, 0.5, 0.3]]).unwrap();
     let e = worked(Box::new(law.clone()), 20.0, 10.0);
     let (t_in, t_out) = (-e.wheel_a.torque, e.wheel_b.torque / -2.0);
-    assert_relative_eq!(t_out, 0.8 * t_in - 0.5, epsilon = 1e-9);
+    assert_relative_eq!(t_out, 0.8 * t_in - 0.5, max_relative = 1e-9);
     // B drives (A brakes): torque arriving at A = η_mf2 (τ_b/i − τ_bf2).
     let e = worked(Box::new(law), -20.0, 10.0);
     let (t_from_b, t_at_a) = (-e.wheel_b.torque / -2.0, e.wheel_a.torque);
-    assert_relative_eq!(t_at_a, 0.7 * (t_from_b - 0.3), epsilon = 1e-9);
+    assert_relative_eq!(t_at_a, 0.7 * (t_from_b - 0.3), max_relative = 1e-9);
 }
 
 #[test]

@@ -17,7 +17,8 @@ pub struct MeshState {
     /// |F| except inside the band |F| < F_h around a load reversal, where it passes linearly
     /// through zero (so friction ∝ load has no kink there).
     pub normal_force: f64,
-    /// The mesh's load direction s (±1).
+    /// The mesh's load direction s: ±1 in the stick-slip modes; for event-free laws the soft
+    /// sign tanh(F/F_h) (`EVENT_FREE_LOAD_SMOOTHING`), so s·F ≈ |F| without a kink.
     pub load_sign: f64,
     /// Pitch-line (rolling) speed v_w = r_wA (ω_A − θ̇), m/s, signed.
     pub pitch_line_speed: f64,
