@@ -403,8 +403,10 @@ impl Dynamics {
             self.jvp_point.copy_from_slice(x);
             self.jvp_time = t;
         }
-        let x_max = x.iter().fold(0.0f64, |m, &a| m.max(a.abs()));
-        let eps = f64::EPSILON.sqrt() * (1.0 + x_max) / v_max;
+        // An absolute step: the forces depend on differences of angles that grow without
+        // bound, so a step relative to the largest state (a wheel turned 10³ rad) would
+        // perturb a mesh by far more than its load-smoothing scale.
+        let eps = f64::EPSILON.sqrt() / v_max;
         for ((s, &xi), &vi) in self.jvp_shifted.iter_mut().zip(x).zip(v) {
             *s = xi + eps * vi;
         }
