@@ -41,7 +41,9 @@ fn main() -> std::process::ExitCode {
         ProgressStyle::with_template("{bar:40} {pos}/{len} {elapsed} {msg}")
             .unwrap_or_else(|_| ProgressStyle::default_bar()),
     );
-    progress.println(format!(
+    // The table goes to stdout (also when it is not a terminal and the bar is hidden).
+    let say = |line: String| progress.suspend(|| println!("{line}"));
+    say(format!(
         "{:<36} {:>8} {:>10} {:>8} {:>8}  output",
         "example", "rows", "wall [s]", "steps", "events"
     ));
@@ -50,7 +52,7 @@ fn main() -> std::process::ExitCode {
         progress.set_message(name);
         let started = std::time::Instant::now();
         match run(&args) {
-            Ok(r) => progress.println(format!(
+            Ok(r) => say(format!(
                 "{name:<36} {:>8} {:>10.3} {:>8} {:>8}  {}",
                 r.time.len(),
                 started.elapsed().as_secs_f64(),
@@ -59,7 +61,7 @@ fn main() -> std::process::ExitCode {
                 args.out.join(format!("{name}.csv")).display()
             )),
             Err(e) => {
-                progress.println(format!("{name}: {e}"));
+                progress.suspend(|| eprintln!("{name}: {e}"));
                 failed = true;
             }
         }
