@@ -183,6 +183,7 @@ fn every_shipped_scenario_runs() {
         "tvd_rig_din3990_backlash",
         "spur_pair_coulomb",
         "spur_pair_stribeck",
+        "tvd_car_fixed_eta",
     ] {
         assert!(
             stems.iter().any(|s| s == expected),
@@ -208,6 +209,13 @@ fn every_shipped_scenario_runs() {
                 "diff_motor.w",
                 "wheel_left.w",
                 "wheel_right.tau",
+                "tvd.rav.sl_pl.mode",
+            ]
+        } else if stem.starts_with("tvd_car") {
+            &[
+                "driveshaft_rr.tau",
+                "diff_motor.w",
+                "chassis.vx",
                 "tvd.rav.sl_pl.mode",
             ]
         } else {
@@ -398,6 +406,14 @@ fn bad_scenarios_name_file_line_and_field() {
             "tvd_rig",
             "spur_pair",
         ],
+    );
+    let car = std::fs::read_to_string(scenarios_dir().join("tvd_car_fixed_eta.json")).unwrap();
+    bad_scenario(
+        &dir,
+        "unknown_car_field",
+        &edit(&car, r#""label": "Fixed eta""#, r#""lable": "Fixed eta""#),
+        4,
+        &["`run.lable`", "unknown field `lable`", "label"],
     );
     bad_scenario(
         &dir,

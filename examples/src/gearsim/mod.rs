@@ -26,6 +26,7 @@ pub mod scenario;
 pub mod signal;
 pub mod spur_pair;
 pub mod template;
+pub mod tvd_car;
 pub mod tvd_rig;
 
 use std::io::Write;

@@ -31,6 +31,7 @@ use serde::{Deserialize, Deserializer, Serialize};
 
 use super::error::{GearsimError, ScenarioError};
 use super::spur_pair::SpurPairScenario;
+use super::tvd_car::TvdCarScenario;
 use super::tvd_rig::TvdRigScenario;
 
 /// The tag field of a scenario.
@@ -44,6 +45,8 @@ pub enum ModelKind {
     TvdRig,
     /// A spur pair on fixed bearings ([`SpurPairScenario`]).
     SpurPair,
+    /// The paper's full car: vehicle, TVD, driveshafts, motors ([`TvdCarScenario`]).
+    TvdCar,
 }
 
 impl ModelKind {
@@ -52,6 +55,7 @@ impl ModelKind {
         match self {
             ModelKind::TvdRig => "tvd_rig",
             ModelKind::SpurPair => "spur_pair",
+            ModelKind::TvdCar => "tvd_car",
         }
     }
 }
@@ -63,6 +67,8 @@ pub enum Scenario {
     TvdRig(TvdRigScenario),
     /// `"model": "spur_pair"`.
     SpurPair(SpurPairScenario),
+    /// `"model": "tvd_car"`.
+    TvdCar(TvdCarScenario),
 }
 
 impl<'de> Deserialize<'de> for Scenario {
@@ -78,7 +84,9 @@ impl<'de> Visitor<'de> for ScenarioVisitor {
     type Value = Scenario;
 
     fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str("a scenario object, {\"model\": \"tvd_rig\" | \"spur_pair\", ...}")
+        f.write_str(
+            "a scenario object, {\"model\": \"tvd_rig\" | \"spur_pair\" | \"tvd_car\", ...}",
+        )
     }
 
     fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Scenario, A::Error> {
@@ -86,8 +94,8 @@ impl<'de> Visitor<'de> for ScenarioVisitor {
             Some(key) if key == MODEL => {}
             Some(key) => {
                 return Err(A::Error::custom(format!(
-                    "the first field of a scenario must be `model` (`tvd_rig` or `spur_pair`), \
-                     found `{key}`"
+                    "the first field of a scenario must be `model` (`tvd_rig`, `spur_pair` or \
+                     `tvd_car`), found `{key}`"
                 )))
             }
             None => return Err(A::Error::missing_field(MODEL)),
@@ -97,6 +105,7 @@ impl<'de> Visitor<'de> for ScenarioVisitor {
         Ok(match kind {
             ModelKind::TvdRig => Scenario::TvdRig(TvdRigScenario::deserialize(rest)?),
             ModelKind::SpurPair => Scenario::SpurPair(SpurPairScenario::deserialize(rest)?),
+            ModelKind::TvdCar => Scenario::TvdCar(TvdCarScenario::deserialize(rest)?),
         })
     }
 }
@@ -129,6 +138,7 @@ impl Scenario {
         match self {
             Scenario::TvdRig(_) => ModelKind::TvdRig,
             Scenario::SpurPair(_) => ModelKind::SpurPair,
+            Scenario::TvdCar(_) => ModelKind::TvdCar,
         }
     }
 
@@ -137,6 +147,7 @@ impl Scenario {
         match self {
             Scenario::TvdRig(s) => s.end_time,
             Scenario::SpurPair(s) => s.end_time,
+            Scenario::TvdCar(s) => s.end_time,
         }
     }
 
@@ -145,6 +156,7 @@ impl Scenario {
         match self {
             Scenario::TvdRig(s) => s.options.resolve(s.end_time),
             Scenario::SpurPair(s) => s.options.resolve(s.end_time),
+            Scenario::TvdCar(s) => s.options.resolve(s.end_time),
         }
     }
 
@@ -153,22 +165,25 @@ impl Scenario {
         match self {
             Scenario::TvdRig(s) => s.run(),
             Scenario::SpurPair(s) => s.run(),
+            Scenario::TvdCar(s) => s.run(),
         }
     }
 
-    /// Names that serde cannot check: the keys of the rig's `configuration.forcing` must be
+    /// Names that serde cannot check: the keys of a drive's `configuration.forcing` must be
     /// meshes of the drive.
     fn check_names(&self, file: &str, text: &str) -> Result<(), ScenarioError> {
-        let Scenario::TvdRig(rig) = self else {
-            return Ok(());
+        let (configuration, field) = match self {
+            Scenario::TvdRig(rig) => (&rig.configuration, "configuration"),
+            Scenario::TvdCar(car) => (&car.run.configuration, "run.configuration"),
+            Scenario::SpurPair(_) => return Ok(()),
         };
-        if rig.configuration.forcing.is_empty() {
+        if configuration.forcing.is_empty() {
             return Ok(());
         }
-        let Some(meshes) = rig.mesh_names() else {
+        let Some(meshes) = TvdRigScenario::drive_meshes(configuration) else {
             return Ok(());
         };
-        for key in rig.configuration.forcing.keys() {
+        for key in configuration.forcing.keys() {
             if !meshes.contains(key) {
                 let (line, column) = locate_key(text, key)
                     .or_else(|| locate_key(text, "forcing"))
@@ -177,7 +192,7 @@ impl Scenario {
                     file: file.to_string(),
                     line,
                     column,
-                    field: format!("configuration.forcing.{key}"),
+                    field: format!("{field}.forcing.{key}"),
                     message: format!(
                         "unknown mesh `{key}`, expected one of {}",
                         meshes

@@ -34,18 +34,12 @@ pub struct TvdRigScenario {
 }
 
 impl TvdRigScenario {
-    /// The full names of the drive's ten meshes (the keys `configuration.forcing` accepts), or
-    /// `None` when the drive cannot be assembled with this configuration (building the model
-    /// then reports why).
-    pub fn mesh_names(&self) -> Option<Vec<String>> {
+    /// The full names of the drive's ten meshes with `configuration` (the keys
+    /// `configuration.forcing` accepts; the rig and the car name them alike), or `None` when
+    /// the drive cannot be assembled with it (building the model then reports why).
+    pub fn drive_meshes(configuration: &MeshConfiguration) -> Option<Vec<String>> {
         let parameters = TvdParameters::shipped().ok()?;
-        let ports = add_tvd(
-            &mut ModelBuilder::new(),
-            &parameters,
-            &self.configuration,
-            PREFIX,
-        )
-        .ok()?;
+        let ports = add_tvd(&mut ModelBuilder::new(), &parameters, configuration, PREFIX).ok()?;
         Some(ports.meshes)
     }
 
