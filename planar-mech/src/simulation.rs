@@ -261,7 +261,6 @@ where
         breakpoints.pop();
         restarts += 1;
         let y = solver.state().y.clone_as_vec();
-        system.borrow_mut().invalidate_cache();
         restart(&mut solver, system, reached, &y);
     }
     let stats = solver.get_statistics();

@@ -38,11 +38,9 @@ pub struct Dynamics {
     mass: DMatrix<f64>,
     factor: DMatrix<f64>,
     accel: DVector<f64>,
-    jvp_point: Vec<f64>,
-    jvp_base: Vec<f64>,
     jvp_shifted: Vec<f64>,
-    jvp_result: Vec<f64>,
-    jvp_time: f64,
+    jvp_forward: Vec<f64>,
+    jvp_backward: Vec<f64>,
     prescribed_accel: Vec<f64>,
     lock_rows: DMatrix<f64>,
     lock_bias: Vec<f64>,
@@ -98,11 +96,9 @@ impl Dynamics {
             mass: DMatrix::zeros(n, n),
             factor: DMatrix::zeros(n, n),
             accel: DVector::zeros(n),
-            jvp_point: vec![f64::NAN; total],
-            jvp_base: vec![0.0; total],
             jvp_shifted: vec![0.0; total],
-            jvp_result: vec![0.0; total],
-            jvp_time: f64::NAN,
+            jvp_forward: vec![0.0; total],
+            jvp_backward: vec![0.0; total],
             failure: None,
             counters: Counters::default(),
             model,
@@ -111,7 +107,7 @@ impl Dynamics {
 
     /// Number of states: coordinates q, rates u, then the elements' auxiliary states.
     pub fn state_count(&self) -> usize {
-        self.jvp_base.len()
+        self.jvp_shifted.len()
     }
 
     /// The initial state vector.
@@ -387,8 +383,17 @@ impl Dynamics {
         self.schur_rhs[m] = r;
     }
 
-    /// Jacobian-vector product (∂f/∂x) v by a forward difference (the base value is cached for
-    /// the repeated calls diffsol makes at one point while it builds the Jacobian).
+    /// Jacobian-vector product (∂f/∂x) v by a central difference,
+    /// (f(x + εv) − f(x − εv)) / 2ε with the absolute step ε = √ε_mach / ‖v‖∞.
+    ///
+    /// Central, not forward: the Newton matrix I − c ∂f/∂x of a drive with stiff meshes next to
+    /// a slow vehicle is so ill-conditioned that the O(ε) error of a forward difference (≈ 1e-8
+    /// relative) made BDF's Newton iteration diverge with a freshly built Jacobian — half of all
+    /// steps failed and the step size collapsed to ~1e-5 s (docs/decisions.md §14); the O(ε²)
+    /// central difference costs one more RHS per product and removes it. The step is absolute:
+    /// the forces depend on differences of angles that grow without bound, so a step relative to
+    /// the largest state (a wheel turned 10³ rad) would perturb a mesh by far more than its
+    /// load-smoothing scale (§11).
     pub fn jacobian_vector(&mut self, t: f64, x: &[f64], v: &[f64], jv: &mut [f64]) {
         self.counters.jvp += 1;
         let v_max = v.iter().fold(0.0f64, |m, &a| m.max(a.abs()));
@@ -396,33 +401,22 @@ impl Dynamics {
             jv.fill(0.0);
             return;
         }
-        if t != self.jvp_time || x != self.jvp_point.as_slice() {
-            let mut base = std::mem::take(&mut self.jvp_base);
-            self.derivative(t, x, &mut base);
-            self.jvp_base = base;
-            self.jvp_point.copy_from_slice(x);
-            self.jvp_time = t;
-        }
-        // An absolute step: the forces depend on differences of angles that grow without
-        // bound, so a step relative to the largest state (a wheel turned 10³ rad) would
-        // perturb a mesh by far more than its load-smoothing scale.
         let eps = f64::EPSILON.sqrt() / v_max;
-        for ((s, &xi), &vi) in self.jvp_shifted.iter_mut().zip(x).zip(v) {
-            *s = xi + eps * vi;
+        let mut shifted = std::mem::take(&mut self.jvp_shifted);
+        let mut forward = std::mem::take(&mut self.jvp_forward);
+        let mut backward = std::mem::take(&mut self.jvp_backward);
+        for (sign, out) in [(1.0, &mut forward), (-1.0, &mut backward)] {
+            for ((s, &xi), &vi) in shifted.iter_mut().zip(x).zip(v) {
+                *s = xi + sign * eps * vi;
+            }
+            self.derivative(t, &shifted, out);
         }
-        let shifted = std::mem::take(&mut self.jvp_shifted);
-        let mut result = std::mem::take(&mut self.jvp_result);
-        self.derivative(t, &shifted, &mut result);
-        for ((out, &r), &b) in jv.iter_mut().zip(&result).zip(&self.jvp_base) {
-            *out = (r - b) / eps;
+        for ((out, &f), &b) in jv.iter_mut().zip(&forward).zip(&backward) {
+            *out = (f - b) / (2.0 * eps);
         }
         self.jvp_shifted = shifted;
-        self.jvp_result = result;
-    }
-
-    /// Forgets the cached Jacobian base point (after a mode change).
-    pub(crate) fn invalidate_cache(&mut self) {
-        self.jvp_time = f64::NAN;
+        self.jvp_forward = forward;
+        self.jvp_backward = backward;
     }
 
     /// Guard values of all elements at (t, x).
@@ -470,7 +464,6 @@ impl Dynamics {
             }
             self.pin_locks(t, x);
         }
-        self.invalidate_cache();
         changed
     }
 
