@@ -56,3 +56,28 @@ fn the_car_accelerates_straight_with_the_drive() {
         run.last("diff_motor.w").unwrap().abs() < 1e-2 * run.last("main_motor.w").unwrap().abs()
     );
 }
+
+/// Through the main motor's torque ramp (0–1 s, the figure tolerances) BDF's Newton iteration
+/// converges: with the forward-difference Jacobian it diverged on every other step here (12 350
+/// failures in 22 254 steps, order 1, h ≈ 3e-5 s — docs/decisions.md §14); the central
+/// difference leaves a handful.
+#[test]
+fn newton_converges_through_the_torque_ramp() {
+    let drive = TvdParameters::shipped().unwrap();
+    let (_, nominal) = paper_figures().unwrap().remove(0);
+    let (model, _) = nominal.runs[0].model(&drive).unwrap();
+    let options = SimulationOptions {
+        rtol: 1e-6,
+        atol: 1e-9,
+        ..SimulationOptions::new(1.0, 1e-3)
+    };
+    let s = simulate(model, &options).unwrap().statistics;
+    println!("{s}");
+    assert!(s.steps < 2000, "{} steps", s.steps);
+    assert!(
+        s.nonlinear_failures * 50 < s.steps,
+        "{} Newton failures in {} steps",
+        s.nonlinear_failures,
+        s.steps
+    );
+}
