@@ -86,15 +86,12 @@ fn main() {
     let mut dx = vec![0.0; x.len()];
     let rhs = time_per_call(|| dynamics.derivative(black_box(0.1), black_box(&x), &mut dx));
     let v: Vec<f64> = (0..x.len()).map(|i| (i as f64).sin()).collect();
-    let mut t = 0.0;
-    let jvp = time_per_call(|| {
-        t += 1e-9; // a new point each call: includes the base evaluation
-        dynamics.jacobian_vector(black_box(t), black_box(&x), &v, &mut dx)
-    });
+    let jvp =
+        time_per_call(|| dynamics.jacobian_vector(black_box(0.1), black_box(&x), &v, &mut dx));
     println!("| quantity | ns per call |");
     println!("|---|---|");
     println!("| gear contact evaluation, static laws | {contact_static:.0} |");
     println!("| gear contact evaluation, dyn laws | {contact_dyn:.0} |");
     println!("| epicyclic RHS ({} states) | {rhs:.0} |", x.len());
-    println!("| epicyclic JVP at a new point (2 RHS) | {jvp:.0} |");
+    println!("| epicyclic JVP (central difference: 2 RHS) | {jvp:.0} |");
 }
