@@ -39,6 +39,14 @@ pub enum ModelError {
         #[source]
         source: GearError,
     },
+    /// An element cannot be built from its parts (e.g. a gear set of unconnected meshes).
+    #[error("element `{element}`: {reason}")]
+    InvalidElement {
+        /// The element's name.
+        element: String,
+        /// What is wrong.
+        reason: String,
+    },
 }
 
 impl ModelError {

@@ -57,8 +57,8 @@ mod tree;
 pub use body::{BodySpec, Joint, Motion, HOUSING};
 pub use elements::{
     AppliedForce, AppliedTorque, BearingFriction, ChannelSpec, ElementContext, ForceElement,
-    GearMesh, Loads, Motor, RotationalElastoBacklash, RotationalSpringDamper, SlipState, StickSlip,
-    TranslationalSpringDamper,
+    GearMesh, GearSet, Loads, Motor, RotationalElastoBacklash, RotationalSpringDamper, SlipState,
+    StickSlip, TranslationalSpringDamper,
 };
 pub use error::{ElementError, ModelError, SimulationError};
 pub use model::{Model, ModelBuilder};

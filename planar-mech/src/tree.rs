@@ -12,7 +12,7 @@ use crate::error::ModelError;
 pub type FrameState = gear_core::WheelState;
 
 /// Where an element attaches: the housing (fixed) or a body of the tree.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Anchor {
     /// The fixed housing (world frame).
     Housing,

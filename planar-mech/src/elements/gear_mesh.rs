@@ -40,6 +40,20 @@ where
     speed_threshold: f64,
     load_sign: Option<f64>,
     load_threshold: f64,
+    delegated: Option<Delegated>,
+}
+
+/// The friction state a [`GearSet`](super::GearSet) imposes on one of its meshes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Delegated {
+    /// The set slides; this mesh slides forwards (ω_A − ω_B > 0).
+    Forward,
+    /// The set slides; this mesh slides backwards.
+    Backward,
+    /// The set is stuck and this mesh carries the set's lock moment.
+    Locked,
+    /// The set is stuck and held by another mesh's lock: no friction moment here.
+    Held,
 }
 
 impl<F, S, E> GearMesh<F, S, E>
@@ -61,6 +75,7 @@ where
             speed_threshold: 1e-6,
             load_sign: None,
             load_threshold: 0.1,
+            delegated: None,
         }
     }
 
@@ -86,20 +101,49 @@ where
         self.flank
     }
 
-    /// Current stick-slip state, for a friction law with stiction.
+    /// Current stick-slip state, for a friction law with stiction (`None` in a gear set,
+    /// whose machine is the set's).
     pub fn slip_state(&self) -> Option<SlipState> {
         self.friction.map(|f| f.state)
+    }
+
+    /// Hands the friction state to a gear set (before `prepare`, and at the set's events).
+    pub(crate) fn delegate(&mut self, state: Delegated) {
+        self.delegated = Some(state);
+    }
+
+    /// Takes the friction state back (a set whose laws are event-free).
+    pub(crate) fn undelegate(&mut self) {
+        self.delegated = None;
+    }
+
+    /// Whether the contact's friction law has stiction (after `prepare`: the load direction
+    /// is then a mode).
+    pub(crate) fn has_stiction(&self) -> bool {
+        self.load_sign.is_some()
+    }
+
+    /// The bodies of wheels A and B (after `bind`).
+    pub(crate) fn anchors(&self) -> [Anchor; 2] {
+        self.anchors
     }
 
     /// Evaluates the contact at this instant (friction from the stick-slip state; while stuck
     /// the friction moment is `ctx.lock_moment`).
     pub fn evaluate(&self, ctx: &ElementContext) -> Result<MeshEvaluation, ElementError> {
         let (a, b) = (ctx.frame(self.anchors[0]), ctx.frame(self.anchors[1]));
-        let friction = match self.friction.map(|f| f.state) {
-            None => FrictionMode::Slip,
-            Some(SlipState::Forward) => FrictionMode::Forward,
-            Some(SlipState::Backward) => FrictionMode::Backward,
-            Some(SlipState::Stuck) => FrictionMode::Stuck(ctx.lock_moment),
+        let friction = match (self.delegated, self.friction.map(|f| f.state)) {
+            (Some(Delegated::Forward), _) | (None, Some(SlipState::Forward)) => {
+                FrictionMode::Forward
+            }
+            (Some(Delegated::Backward), _) | (None, Some(SlipState::Backward)) => {
+                FrictionMode::Backward
+            }
+            (Some(Delegated::Locked), _) | (None, Some(SlipState::Stuck)) => {
+                FrictionMode::Stuck(ctx.lock_moment)
+            }
+            (Some(Delegated::Held), _) => FrictionMode::Stuck(0.0),
+            (None, None) => FrictionMode::Slip,
         };
         let modes = MeshModes {
             flank: self.flank,
@@ -110,7 +154,11 @@ where
     }
 
     /// Relative speed ω_A − ω_B (rad/s) and the static limits (N·m) forward and backward.
-    fn friction_terms(&self, e: &MeshEvaluation, ctx: &ElementContext) -> (f64, f64, f64) {
+    pub(crate) fn friction_terms(
+        &self,
+        e: &MeshEvaluation,
+        ctx: &ElementContext,
+    ) -> (f64, f64, f64) {
         let (a, b) = (ctx.frame(self.anchors[0]), ctx.frame(self.anchors[1]));
         let lever = e.kinematics.geometry.friction_lever;
         let limit = |d| self.contact.static_force(e, d).unwrap_or(0.0) * lever;
@@ -179,7 +227,9 @@ where
                 },
             )
             .map_err(|e| self.gear_error(e))?;
-        self.friction = self.contact.has_stiction(&e).then(|| {
+        let stiction = self.contact.has_stiction(&e);
+        // A member of a gear set leaves the stick-slip machine to the set.
+        self.friction = (stiction && self.delegated.is_none()).then(|| {
             StickSlip::new(
                 a.angular_velocity - b.angular_velocity,
                 self.speed_threshold,
@@ -187,10 +237,7 @@ where
         });
         // With the stick-slip machine the load direction is a mode too (event-free laws stay
         // event-free).
-        self.load_sign = self
-            .friction
-            .is_some()
-            .then_some(if e.mesh.flank_force < 0.0 { -1.0 } else { 1.0 });
+        self.load_sign = stiction.then_some(if e.mesh.flank_force < 0.0 { -1.0 } else { 1.0 });
         Ok(())
     }
 
@@ -224,9 +271,12 @@ where
     fn record(&self, ctx: &ElementContext, out: &mut Vec<f64>) {
         match self.evaluate(ctx) {
             Ok(e) => {
-                let mode = match self.friction {
-                    Some(f) => f.as_number(),
-                    None => {
+                let mode = match (self.delegated, self.friction) {
+                    (Some(Delegated::Forward), _) => 1.0,
+                    (Some(Delegated::Backward), _) => -1.0,
+                    (Some(_), _) => 0.0,
+                    (None, Some(f)) => f.as_number(),
+                    (None, None) => {
                         e.kinematics.sliding_speed.signum()
                             * f64::from(e.kinematics.sliding_speed != 0.0)
                     }

@@ -5,6 +5,7 @@
 mod applied_load;
 mod bearing_friction;
 mod gear_mesh;
+mod gear_set;
 mod motor;
 mod rotational_elasto_backlash;
 mod rotational_spring_damper;
@@ -14,6 +15,7 @@ mod translational_spring_damper;
 pub use applied_load::{AppliedForce, AppliedTorque};
 pub use bearing_friction::BearingFriction;
 pub use gear_mesh::GearMesh;
+pub use gear_set::GearSet;
 pub use motor::Motor;
 pub use rotational_elasto_backlash::RotationalElastoBacklash;
 pub use rotational_spring_damper::RotationalSpringDamper;

@@ -2,7 +2,7 @@
 
 use gear_core::{ForcingError, GearContact, PairGeometry, Wheel};
 use gear_forcing::NoError;
-use planar_mech::{BodySpec, GearMesh, Joint, ModelBuilder, RotationalSpringDamper};
+use planar_mech::{BodySpec, GearMesh, GearSet, Joint, ModelBuilder, RotationalSpringDamper};
 
 use super::configuration::MeshConfiguration;
 use super::error::TvdError;
@@ -74,13 +74,14 @@ impl Assembly<'_> {
         full
     }
 
-    /// Adds the mesh `name` between bodies `a` and `b` with wheels `wheel_a`, `wheel_b`.
-    pub fn mesh(
+    /// The mesh `name` between bodies `a` and `b` with wheels `wheel_a`, `wheel_b`, built
+    /// with the configuration's laws (not yet added).
+    pub fn gear_mesh(
         &mut self,
         name: &str,
         (a, wheel_a): (&str, Wheel),
         (b, wheel_b): (&str, Wheel),
-    ) -> Result<(), TvdError> {
+    ) -> Result<GearMesh, TvdError> {
         let full = self.name(name);
         let pair = PairGeometry::new(wheel_a, wheel_b).map_err(TvdError::gear(&full))?;
         let forcing: Box<dyn ForcingError> = self
@@ -97,9 +98,22 @@ impl Assembly<'_> {
         )
         .with_backlash(self.config.backlash)
         .map_err(TvdError::gear(&full))?;
-        self.builder.element(GearMesh::new(&full, a, b, contact));
-        self.meshes.push(full);
+        self.meshes.push(full.clone());
+        Ok(GearMesh::new(&full, a, b, contact))
+    }
+
+    /// Adds the mesh `name` (see [`Assembly::gear_mesh`]).
+    pub fn mesh(&mut self, name: &str, a: (&str, Wheel), b: (&str, Wheel)) -> Result<(), TvdError> {
+        let mesh = self.gear_mesh(name, a, b)?;
+        self.builder.element(mesh);
         Ok(())
+    }
+
+    /// Adds the meshes of one epicyclic set as a [`GearSet`] `name`: their friction sticks
+    /// and slips together (one lock for the set's internal motion).
+    pub fn mesh_set(&mut self, name: &str, meshes: Vec<GearMesh>) {
+        let full = self.name(name);
+        self.builder.element(GearSet::new(&full, meshes));
     }
 
     /// Adds a rotational coupling between two bodies.

@@ -52,18 +52,21 @@ pub(crate) fn add(
         &carrier,
         short_at,
     );
-    asm.mesh(
-        "rav.sl_pl",
-        (&large, large_sun),
-        (&long, long_pinion.clone()),
-    )?;
-    asm.mesh("rav.pl_r", (&long, long_pinion.clone()), (&ring_body, ring))?;
-    asm.mesh(
-        "rav.ss_ps",
-        (&small, small_sun),
-        (&short, short_pinion.clone()),
-    )?;
-    asm.mesh("rav.ps_pl", (&short, short_pinion), (&long, long_pinion))?;
+    let meshes = vec![
+        asm.gear_mesh(
+            "rav.sl_pl",
+            (&large, large_sun),
+            (&long, long_pinion.clone()),
+        )?,
+        asm.gear_mesh("rav.pl_r", (&long, long_pinion.clone()), (&ring_body, ring))?,
+        asm.gear_mesh(
+            "rav.ss_ps",
+            (&small, small_sun),
+            (&short, short_pinion.clone()),
+        )?,
+        asm.gear_mesh("rav.ps_pl", (&short, short_pinion), (&long, long_pinion))?,
+    ];
+    asm.mesh_set("rav", meshes);
     Ok(Ravigneaux {
         ring: ring_body,
         carrier,

@@ -1,0 +1,247 @@
+//! A gear set's meshes stick and slip together: one lock for the set's internal motion, held
+//! up to the summed limits of its meshes.
+
+mod common;
+
+use common::*;
+use gear_core::{ForcingError, FrictionLaw, GearContact, PairGeometry, StiffnessLaw};
+use gear_elasticity::Linear;
+use gear_forcing::NoError;
+use gear_friction::{Coulomb, LossTable};
+use planar_mech::{
+    simulate, AppliedTorque, BodySpec, GearMesh, GearSet, Joint, Model, ModelBuilder, ModelError,
+    Run, Signal, SimulationOptions, HOUSING,
+};
+
+const K: f64 = 1e8;
+/// w_small of the planetary set, rad/s: above the teeth's elastic creep while the ramp loads
+/// them (≈ 8e-6 rad/s here), so the meshes the lock does not hold slide the set's way.
+const SET_SPEED_THRESHOLD: f64 = 1e-4;
+const D: f64 = 2e3;
+
+fn contact(pair: PairGeometry, law: Box<dyn FrictionLaw>) -> GearContact {
+    let stiffness: Box<dyn StiffnessLaw> =
+        Box::new(Linear::new(K / FACE_WIDTH, D / FACE_WIDTH).unwrap());
+    let forcing: Box<dyn ForcingError> = Box::new(NoError);
+    GearContact::new(pair, law, stiffness, forcing)
+}
+
+fn run(model: Model, end: f64) -> Run {
+    let options = SimulationOptions {
+        rtol: 1e-9,
+        atol: 1e-12,
+        ..SimulationOptions::new(end, 1e-3)
+    };
+    simulate(model, &options).unwrap()
+}
+
+/// Time of the first break-away (a friction mode `forward` or `backward`) of `element`.
+fn break_away(run: &Run, element: &str) -> Option<f64> {
+    run.events
+        .iter()
+        .find(|e| e.element == element && matches!(e.mode, "forward" | "backward"))
+        .map(|e| e.time)
+}
+
+/// A 20/40 pair driven by a slow torque ramp against a load: as a one-mesh set it switches
+/// at the same instants between the same modes and ends in the same state as the plain mesh.
+#[test]
+fn a_one_mesh_set_is_the_mesh() {
+    let build = |as_set: bool| {
+        let p = pair(20, 40, false);
+        let [a, b] = spur_bodies(p.nominal_centre_distance, 1e-3, 4e-3);
+        let law = Box::new(Coulomb::new(0.1, 1.2).unwrap());
+        let mesh = GearMesh::new("mesh", "a", "b", contact(p, law));
+        let mut m = ModelBuilder::new();
+        m.body(a).body(b);
+        if as_set {
+            m.element(GearSet::new("mesh", vec![mesh]));
+        } else {
+            m.element(mesh);
+        }
+        m.element(AppliedTorque::new(
+            "drive",
+            "a",
+            Signal::Ramp {
+                height: 2.0,
+                duration: 0.2,
+                offset: 2.0,
+                start_time: 0.0,
+            },
+        ))
+        .element(AppliedTorque::new("load", "b", Signal::constant(4.0)));
+        run(m.build().unwrap(), 0.3)
+    };
+    let (plain, set) = (build(false), build(true));
+    println!(
+        "events: mesh {:?}\n        set {:?}",
+        plain.events, set.events
+    );
+    assert!(plain.events.len() >= 3);
+    assert_eq!(plain.events.len(), set.events.len());
+    for (p, s) in plain.events.iter().zip(&set.events) {
+        assert_eq!((p.element.as_str(), p.mode), (s.element.as_str(), s.mode));
+        assert!((p.time - s.time).abs() < 1e-9, "{} vs {}", p.time, s.time);
+    }
+    let (w_plain, w_set) = (plain.last("a.w").unwrap(), set.last("a.w").unwrap());
+    assert!(
+        (w_plain - w_set).abs() < 1e-6 * w_plain.abs(),
+        "{w_plain} vs {w_set}"
+    );
+}
+
+/// Sun 20, planet 20, fixed ring 60, free carrier; each mesh holds a no-load torque τ₀
+/// (LossyGear table, η = 1). A slow torque ramp on the sun: while stuck no mesh slides (the
+/// wheels move only by the teeth's elastic deflection); the set breaks away when the sun torque's virtual power on the set's motion
+/// reaches the summed limits, τ_s ∂ω_s/∂w = Σ |r_i| L_i. With L_i = τ₀ /(1 + k/i) this is
+/// τ_s = τ₀ (1 + z_s/z_p)/(1 + z_s/z_r) = 1.5 τ₀ — twice what the sun–planet mesh alone
+/// would hold (0.75 τ₀).
+#[test]
+fn the_set_holds_up_to_the_summed_limits_of_its_meshes() {
+    let tau0 = 0.2;
+    let law = || {
+        Box::new(LossTable::new(vec![[0.0, 1.0, 1.0, tau0, tau0]]).unwrap()) as Box<dyn FrictionLaw>
+    };
+    let sun_planet = pair(20, 20, false);
+    let planet_ring = pair(20, 60, true);
+    let arm = sun_planet.nominal_centre_distance;
+    let mut m = ModelBuilder::new();
+    m.body(BodySpec::new(
+        "sun",
+        0.3,
+        1e-4,
+        HOUSING,
+        Joint::revolute(0.0, 0.0),
+    ))
+    .body(BodySpec::new(
+        "carrier",
+        0.5,
+        1e-3,
+        HOUSING,
+        Joint::revolute(0.0, 0.0),
+    ))
+    .body(BodySpec::new(
+        "planet",
+        0.3,
+        1e-4,
+        "carrier",
+        Joint::revolute(arm, 0.0),
+    ))
+    .body(BodySpec::new(
+        "ring",
+        1.0,
+        1e-2,
+        HOUSING,
+        Joint::Rigid {
+            offset: [0.0, 0.0],
+            angle: 0.0,
+        },
+    ))
+    .element(
+        GearSet::new(
+            "set",
+            vec![
+                GearMesh::new("sp", "sun", "planet", contact(sun_planet, law())),
+                GearMesh::new("pr", "planet", "ring", contact(planet_ring, law())),
+            ],
+        )
+        .with_speed_threshold(SET_SPEED_THRESHOLD),
+    )
+    .element(AppliedTorque::new(
+        "drive",
+        "sun",
+        Signal::Ramp {
+            height: 1.0,
+            duration: 1.0,
+            offset: 0.0,
+            start_time: 0.0,
+        },
+    ));
+    let end: f64 = std::env::var("END")
+        .map(|v| v.parse().unwrap())
+        .unwrap_or(0.5);
+    let run = run(m.build().unwrap(), end);
+    let t = break_away(&run, "set").unwrap();
+    println!(
+        "break-away at {t} s: {} events, the last at {:?}",
+        run.events.len(),
+        run.events.last().map(|e| e.time)
+    );
+    assert!((t - 1.5 * tau0).abs() < 1e-3 * tau0, "{t}");
+    // Held before: no mesh slid.
+    for channel in ["sun.w", "planet.w", "carrier.w"] {
+        let held = run
+            .time
+            .iter()
+            .zip(run.channel(channel).unwrap())
+            .filter(|(time, _)| **time < 0.99 * t)
+            .fold(0.0f64, |m, (_, w)| m.max(w.abs()));
+        assert!(held < 5e-5, "{channel}: {held}");
+    }
+    // After the first tooth vibrations the set slides steadily, every mesh the set's way
+    // (the sun–planet mesh forwards, the planet–ring mesh backwards: r = −1/3).
+    assert!(
+        run.events.iter().all(|e| e.time < t + 1e-3),
+        "events after {}: {:?}",
+        t + 1e-3,
+        run.events.last()
+    );
+    let slide = |a: &str, b: &str| {
+        run.last(&format!("{a}.w")).unwrap() - run.last(&format!("{b}.w")).unwrap()
+    };
+    let (w_sp, w_pr) = (slide("sun", "planet"), slide("planet", "ring"));
+    println!("sliding: sun–planet {w_sp} rad/s, planet–ring {w_pr} rad/s");
+    assert!(w_sp > 0.0 && w_pr < 0.0);
+    assert!((w_pr / w_sp + 1.0 / 3.0).abs() < 1e-3, "{}", w_pr / w_sp);
+    assert!(run.last("set.mode").unwrap() == 1.0);
+}
+
+/// Meshes that share no wheel are no set: the error names the set and the mesh.
+#[test]
+fn unconnected_meshes_are_an_error() {
+    let p = pair(20, 40, false);
+    let a = p.nominal_centre_distance;
+    let law = || Box::new(Coulomb::new(0.1, 1.0).unwrap()) as Box<dyn FrictionLaw>;
+    let mut m = ModelBuilder::new();
+    m.body(BodySpec::new(
+        "a",
+        0.5,
+        1e-3,
+        HOUSING,
+        Joint::revolute(0.0, 0.0),
+    ))
+    .body(BodySpec::new(
+        "b",
+        1.0,
+        4e-3,
+        HOUSING,
+        Joint::revolute(a, 0.0),
+    ))
+    .body(BodySpec::new(
+        "c",
+        0.5,
+        1e-3,
+        HOUSING,
+        Joint::revolute(0.0, 1.0),
+    ))
+    .body(BodySpec::new(
+        "d",
+        1.0,
+        4e-3,
+        HOUSING,
+        Joint::revolute(a, 1.0),
+    ))
+    .element(GearSet::new(
+        "set",
+        vec![
+            GearMesh::new("ab", "a", "b", contact(p.clone(), law())),
+            GearMesh::new("cd", "c", "d", contact(p, law())),
+        ],
+    ));
+    let err = m.build().unwrap_err();
+    println!("{err}");
+    assert!(
+        matches!(&err, ModelError::InvalidElement { element, reason }
+        if element == "set" && reason.contains("`cd`"))
+    );
+}
