@@ -5,9 +5,7 @@ mod common;
 
 use approx::assert_relative_eq;
 use common::*;
-use gear_core::{ForcingError, FrictionLaw, GearContact, StiffnessLaw};
-use gear_elasticity::Linear;
-use gear_forcing::NoError;
+use gear_core::{FrictionLaw, GearContact};
 use gear_friction::{Coulomb, FixedEfficiency, Regularized};
 use planar_mech::{
     simulate, AppliedTorque, BodySpec, GearMesh, Joint, Model, ModelBuilder, Motion, Run, Signal,
@@ -18,10 +16,7 @@ const K: f64 = 1e8;
 const D: f64 = 2e3;
 
 fn friction_contact(law: Box<dyn FrictionLaw>, k: f64, d: f64) -> GearContact {
-    let stiffness: Box<dyn StiffnessLaw> =
-        Box::new(Linear::new(k / FACE_WIDTH, d / FACE_WIDTH).unwrap());
-    let forcing: Box<dyn ForcingError> = Box::new(NoError);
-    GearContact::new(pair(20, 40, false), law, stiffness, forcing)
+    lossy_contact(pair(20, 40, false), law, k, d)
 }
 
 fn run(model: Model, end: f64, dt: f64) -> Run {

@@ -4,9 +4,7 @@
 mod common;
 
 use common::*;
-use gear_core::{ForcingError, FrictionLaw, GearContact, PairGeometry, StiffnessLaw};
-use gear_elasticity::Linear;
-use gear_forcing::NoError;
+use gear_core::{FrictionLaw, GearContact, PairGeometry};
 use gear_friction::{Coulomb, LossTable};
 use planar_mech::{
     simulate, AppliedTorque, BodySpec, GearMesh, GearSet, Joint, Model, ModelBuilder, ModelError,
@@ -20,10 +18,7 @@ const SET_SPEED_THRESHOLD: f64 = 1e-4;
 const D: f64 = 2e3;
 
 fn contact(pair: PairGeometry, law: Box<dyn FrictionLaw>) -> GearContact {
-    let stiffness: Box<dyn StiffnessLaw> =
-        Box::new(Linear::new(K / FACE_WIDTH, D / FACE_WIDTH).unwrap());
-    let forcing: Box<dyn ForcingError> = Box::new(NoError);
-    GearContact::new(pair, law, stiffness, forcing)
+    lossy_contact(pair, law, K, D)
 }
 
 fn run(model: Model, end: f64) -> Run {

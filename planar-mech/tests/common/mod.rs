@@ -34,6 +34,19 @@ pub fn contact(pair: PairGeometry, k: f64, d: f64) -> GearContact<NoFriction, Li
     GearContact::new(pair, Box::new(NoFriction), Box::new(law), Box::new(NoError))
 }
 
+/// A contact with friction law `law` and linear stiffness k (N/m) and damping d (N·s/m).
+pub fn lossy_contact(
+    pair: PairGeometry,
+    law: Box<dyn gear_core::FrictionLaw>,
+    k: f64,
+    d: f64,
+) -> GearContact {
+    let stiffness: Box<dyn gear_core::StiffnessLaw> =
+        Box::new(Linear::new(k / FACE_WIDTH, d / FACE_WIDTH).unwrap());
+    let forcing: Box<dyn gear_core::ForcingError> = Box::new(NoError);
+    GearContact::new(pair, law, stiffness, forcing)
+}
+
 /// Wheel A on a bearing at the origin, wheel B on a bearing at (a, 0).
 pub fn spur_bodies(a: f64, j_a: f64, j_b: f64) -> [BodySpec; 2] {
     [
