@@ -96,19 +96,36 @@ pub fn run_configuration(
     Ok(run)
 }
 
-/// Runs all three configurations (1 s, `--quick`: 0.1 s) and returns the DIN 3990 run.
+/// Runs all three configurations through the whole maneuver (10 s, `--quick`: 0.1 s), one
+/// thread each, and returns the DIN 3990 run.
 pub fn run(args: &ExampleArgs) -> Result<Run, Box<dyn std::error::Error>> {
-    let end = if args.quick { 0.1 } else { 1.0 };
+    let end = if args.quick { 0.1 } else { 10.0 };
+    let configurations = table1()?;
+    let results: Vec<Result<(String, Run, f64), String>> = std::thread::scope(|s| {
+        let handles: Vec<_> = configurations
+            .iter()
+            .map(|(stem, config)| {
+                s.spawn(move || {
+                    let file = if *stem == "din3990_backlash" {
+                        "tvd_rig.csv".to_string()
+                    } else {
+                        format!("tvd_rig_{stem}.csv")
+                    };
+                    let started = std::time::Instant::now();
+                    let run = run_configuration(config, end, args, &file)
+                        .map_err(|e| format!("{}: {e}", config.name))?;
+                    Ok((stem.to_string(), run, started.elapsed().as_secs_f64()))
+                })
+            })
+            .collect();
+        handles
+            .into_iter()
+            .map(|h| h.join().unwrap_or_else(|_| Err("run panicked".into())))
+            .collect()
+    });
     let mut din = None;
-    for (stem, config) in table1()? {
-        let file = if stem == "din3990_backlash" {
-            "tvd_rig.csv".to_string()
-        } else {
-            format!("tvd_rig_{stem}.csv")
-        };
-        let started = std::time::Instant::now();
-        let run = run_configuration(&config, end, args, &file)?;
-        let wall = started.elapsed().as_secs_f64();
+    for ((_, config), result) in configurations.iter().zip(results) {
+        let (stem, run, wall) = result?;
         println!(
             "  {}: {end} s in {wall:.2} s wall (real-time factor {:.3}); {}",
             config.name,
