@@ -197,42 +197,31 @@ fn unconnected_meshes_are_an_error() {
     let p = pair(20, 40, false);
     let a = p.nominal_centre_distance;
     let law = || Box::new(Coulomb::new(0.1, 1.0).unwrap()) as Box<dyn FrictionLaw>;
+    let [body_a, body_b] = spur_bodies(a, 1e-3, 4e-3);
     let mut m = ModelBuilder::new();
-    m.body(BodySpec::new(
-        "a",
-        0.5,
-        1e-3,
-        HOUSING,
-        Joint::revolute(0.0, 0.0),
-    ))
-    .body(BodySpec::new(
-        "b",
-        1.0,
-        4e-3,
-        HOUSING,
-        Joint::revolute(a, 0.0),
-    ))
-    .body(BodySpec::new(
-        "c",
-        0.5,
-        1e-3,
-        HOUSING,
-        Joint::revolute(0.0, 1.0),
-    ))
-    .body(BodySpec::new(
-        "d",
-        1.0,
-        4e-3,
-        HOUSING,
-        Joint::revolute(a, 1.0),
-    ))
-    .element(GearSet::new(
-        "set",
-        vec![
-            GearMesh::new("ab", "a", "b", contact(p.clone(), law())),
-            GearMesh::new("cd", "c", "d", contact(p, law())),
-        ],
-    ));
+    m.body(body_a)
+        .body(body_b)
+        .body(BodySpec::new(
+            "c",
+            0.5,
+            1e-3,
+            HOUSING,
+            Joint::revolute(0.0, 1.0),
+        ))
+        .body(BodySpec::new(
+            "d",
+            1.0,
+            4e-3,
+            HOUSING,
+            Joint::revolute(a, 1.0),
+        ))
+        .element(GearSet::new(
+            "set",
+            vec![
+                GearMesh::new("ab", "a", "b", contact(p.clone(), law())),
+                GearMesh::new("cd", "c", "d", contact(p, law())),
+            ],
+        ));
     let err = m.build().unwrap_err();
     println!("{err}");
     assert!(
