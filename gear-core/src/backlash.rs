@@ -1,5 +1,6 @@
 //! Backlash: a dead zone of the clearance in front of a stiffness law, on both flanks, with
-//! damping that never pulls (MSL `ElastoBacklash` semantics, reference/physics.md §4.1).
+//! damping that never pulls (the semantics of MSL 4.1.0
+//! `Modelica.Mechanics.Rotational.Components.ElastoBacklash`).
 //! Shared by the gear contact and the rotational elasto-backlash coupling.
 
 use crate::laws::StiffnessParts;

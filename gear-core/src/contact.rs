@@ -36,12 +36,10 @@ pub enum FrictionMode {
     Stuck(f64),
 }
 
-/// Load scale F_h (N) below which event-free friction sees a smoothed load magnitude:
+/// Load scale F_h = 100 N below which event-free friction sees a smoothed load magnitude:
 /// s·F with s = tanh(F/F_h) instead of |F|, so friction ∝ load has no kink at a load reversal.
-/// Above 2 F_h the load is |F| within 4 % (within 1e-9 above 11 F_h). 100 N is small against
-/// the loads of a loaded mesh (kN) and large against the ≈ 0.01 N of an idling one: with
-/// F_h = 10 N the idling superimposing gear of the TVD slows the car ≈ 1000× (Newton
-/// failures; docs/decisions.md §13).
+/// Above 2 F_h the load is |F| within 4 % (within 1e-9 above 11 F_h); below, the friction is
+/// underestimated. Why 100 N: docs/decisions.md §13.
 pub const EVENT_FREE_LOAD_SMOOTHING: f64 = 100.0;
 
 /// The discrete state of a mesh, kept by the element and changed only at events.

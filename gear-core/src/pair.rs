@@ -1,8 +1,9 @@
 //! Geometry of a meshing pair: nominal values from the parameters, and the working values at
 //! the *current* centre distance (it moves for planets and under bearing compliance).
 //!
-//! Formulas: reference/physics.md §2.2–2.6 (Ohlendorf H_V, contact ratios, ρ_redC); for the
-//! internal pair the signed ISO 21771 convention (z₂ < 0) is written out with `k = −1`.
+//! Formulas: involute geometry and contact ratios after ISO 21771, the loss factor H_V after
+//! Ohlendorf (as in Niemann & Winter, Maschinenelemente II), ρ_redC after ISO/TR 13989-2; for
+//! the internal pair the signed ISO 21771 convention (z₂ < 0) is written out with `k = −1`.
 
 use crate::error::GearError;
 use crate::wheel::{Toothing, Wheel};
@@ -192,7 +193,7 @@ impl PairGeometry {
         let tan_w = sin_w / cos_w;
         let (ra, rb) = (&self.wheel_a, &self.wheel_b);
         let p_b = self.base_pitch;
-        // Lengths of approach/recess on the line of action over p_b (physics.md §2.5).
+        // Lengths of approach/recess on the line of action over p_b (ISO 21771).
         let tip_a = (ra.tip_radius.powi(2) - ra.base_radius.powi(2))
             .max(0.0)
             .sqrt();
@@ -269,7 +270,7 @@ mod tests {
         x.to_radians()
     }
 
-    /// physics.md §2.6 worked example: z 20/40, m 2 mm, 20°, b 20 mm.
+    /// The worked example of docs/friction.md: z 20/40, m 2 mm, 20°, b 20 mm.
     fn worked_pair() -> PairGeometry {
         let a = WheelParameters::external(20, 2e-3, deg(20.0), 0.02)
             .build("a")

@@ -39,9 +39,10 @@ pub enum Wheel {
 /// pitch point (ε_α the transverse contact ratio), so the added ripple repeats once per
 /// revolution of the damaged wheel.
 ///
-/// Source: the fault model of `tvms.py` (`k_gm_with_fault`): the mesh stiffness times a
-/// crack/wear factor (0.9 ⇒ 10 %, 0.6 ⇒ 40 % reduction) while the faulty tooth is in mesh
-/// (reference/physics.md §3.5). Default: the linear paper mesh, tooth 0 of wheel A, factor 0.6.
+/// Source: the fault model of Chaari et al. (2012) as implemented in `tvms.py`
+/// (`k_gm_with_fault`): the mesh stiffness times a crack/wear factor (0.9 ⇒ 10 %, 0.6 ⇒ 40 %
+/// reduction) while the faulty tooth is in mesh. Default: the linear paper mesh, tooth 0 of
+/// wheel A, factor 0.6.
 ///
 /// In files the healthy law is the field `healthy` (the key `law` is the type tag):
 /// `{"law": "damaged_tooth", "healthy": {"law": "linear", …}, "wheel": "a", "tooth": 3,

@@ -37,9 +37,9 @@ use serde::{Deserialize, Serialize};
 /// blend is point-symmetric about the switch, so the mean stays exactly c_γα. s = 0 switches
 /// sharply (a rectangular wave); s > 0 spares the integrator the jumps.
 ///
-/// Sources: ISO 6336-1 mean mesh stiffness c_γα (reference/physics.md §3.1); rectangular-wave
-/// time-varying mesh stiffness with single/double-contact durations (2 − ε_α) T_m and
-/// (ε_α − 1) T_m (Chaari et al. 2012; ROSS `gear_mesh_TVMS.py`, physics.md §3.2). A ratio
+/// Sources: ISO 6336-1 (method B) mean mesh stiffness c_γα; rectangular-wave time-varying
+/// mesh stiffness with single/double-contact durations (2 − ε_α) T_m and (ε_α − 1) T_m
+/// (Chaari et al. 2012; the ROSS rotordynamics library, `ross/gear_mesh_TVMS.py`). A ratio
 /// r = 1/1.75 ≈ 0.571 reproduces ISO's c_γα = c'(0.75 ε_α + 0.25) with c_single = c'.
 /// Defaults: c_γα = 2e10 N/m², r = 0.7, d = 2e7 N·s/m², sharp switch, phase 0.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]

@@ -20,9 +20,9 @@ use crate::invalid;
 /// (p = 1 is the linear law; δ_k = 0 too).
 ///
 /// Source: ISO 6336-1 low-load correction c' ∝ (F_t/b)^0.25 below 100 N/mm, so δ ∝ w^0.75
-/// and w ∝ δ^(4/3) (reference/physics.md §3.1, §3.4). With c_γ = 20 N/(mm·µm) the line load
-/// of 100 N/mm is reached at δ ≈ 5 µm, the default knee. Defaults: the paper's c_γ = 2e10
-/// N/m², d = 2e7 N·s/m² (van der Linden & Tobolář 2015), δ_k = 5 µm, p = 4/3.
+/// and w ∝ δ^(4/3). With c_γ = 20 N/(mm·µm) the line load of 100 N/mm is reached at
+/// δ ≈ 5 µm, the default knee. Defaults: the paper's c_γ = 2e10 N/m², d = 2e7 N·s/m²
+/// (van der Linden & Tobolář 2015), δ_k = 5 µm, p = 4/3.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Nonlinear {

@@ -20,9 +20,9 @@ use crate::invalid;
 /// load per face width keeps a table valid for any face width b, like the other laws.
 ///
 /// Source: any force–deflection curve of a tooth pair, e.g. from the potential-energy method
-/// or FE (reference/physics.md §3.3–3.4). Default: a stiffening curve through 5 µm at
-/// 5e4 N/m and 10 µm at 1.5e5 N/m (slopes 1e10 and 2e10 N/m², then 2e10 N/m² onwards),
-/// d = 2e7 N·s/m².
+/// (Ma et al. 2014, with the fillet-foundation stiffness of Sainsot, Velex & Duverger 2004)
+/// or FE. Default: a stiffening curve through 5 µm at 5e4 N/m and 10 µm at 1.5e5 N/m (slopes
+/// 1e10 and 2e10 N/m², then 2e10 N/m² onwards), d = 2e7 N·s/m².
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Table {

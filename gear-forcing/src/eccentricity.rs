@@ -21,8 +21,9 @@ use crate::{Wheel, DEFAULT_LINE_OF_ACTION_ANGLE};
 /// on the line-of-action normal (sin ψ, cos ψ). For wheel B the same formula applies; an
 /// offset of B's centre towards B reduces the compression, which is a phase of π in φ₀.
 ///
-/// Source: reference/physics.md §4.2 (projection of a centre offset on the line of action;
-/// PHM-BGU Lab `calcEccentricityMeshForceT.m`).
+/// Source: the projection of a centre offset on the line of action (an involute flank's
+/// normal is the line of action), as in the PHM-BGU Lab (Ben-Gurion University) gear model
+/// `calcEccentricityMeshForceT.m`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Eccentricity {

@@ -25,7 +25,8 @@ pub enum Order {
 /// `PairConstants::teeth_a` / `teeth_b`) for [`Order::Mesh`]; amplitudes a_k in m, phases p_k
 /// in rad. The derivative with respect to the other wheel is zero.
 ///
-/// Source: reference/physics.md §4.3 (periodic transmission error of mesh and rotation orders).
+/// Source: the usual harmonic form of a periodic static transmission error, in mesh orders
+/// (profile errors) and rotation orders (run-out, eccentricity); the amplitudes are inputs.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Fourier {

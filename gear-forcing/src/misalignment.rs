@@ -15,8 +15,8 @@ use crate::DEFAULT_LINE_OF_ACTION_ANGLE;
 /// of action (the working pressure angle α_w for an external pair, α_w + π for an internal
 /// one). An offset of wheel B's centre enters with the opposite sign. Δ_AB,0 in m.
 ///
-/// Source: reference/physics.md §4.2 (a rigid translation Δr of a base circle changes the
-/// mesh deflection by Δr·n).
+/// Source: involute geometry — a rigid translation Δr of a base circle changes the mesh
+/// deflection by Δr·n, n the line-of-action normal.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Misalignment {

@@ -35,8 +35,8 @@ pub enum Interpolation {
 ///   h₁₁ = t³ − t².
 ///
 /// The derivative is that of the interpolant (exact); with respect to the other wheel it is
-/// zero. Source: measured or computed single-flank transmission error (reference/physics.md
-/// §4.3); interpolation after Catmull & Rom (1974).
+/// zero. Source: a measured or computed single-flank transmission error; interpolation after
+/// Catmull & Rom (1974).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Table {

@@ -19,8 +19,8 @@ use crate::MeshLosses;
 /// circle; below it the standard only says the real μ is higher), and that value also sets the
 /// static limit of the stuck mode, so static and low-speed sliding friction agree. The mesh
 /// loses μ H_V of the transmitted power (η = 1 − μ H_V). Parameters in SI (Pa·s, m, m/s); the
-/// conversion to the standard's units is in [`Din3990::coefficient`]. Source:
-/// reference/physics.md §1.1.
+/// conversion to the standard's units is in [`Din3990::coefficient`]. Source: DIN 3990-4 and
+/// ISO/TR 13989-2:2000 (integral temperature method), formulas (1)–(7) and clause 5.1.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Din3990 {
@@ -48,7 +48,7 @@ fn default_minimum_sum_velocity() -> f64 {
 }
 
 impl Default for Din3990 {
-    /// 10 mPa·s mineral oil, R_a = 0.5 µm (the worked example of reference/physics.md §2.6).
+    /// 10 mPa·s mineral oil, R_a = 0.5 µm (the worked example of docs/friction.md).
     fn default() -> Self {
         Self {
             viscosity: 0.010,

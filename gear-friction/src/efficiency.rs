@@ -28,8 +28,8 @@ impl MeshLosses {
     }
 
     /// The losses of a mesh with tooth friction coefficient μ: η = 1 − μ H_V both ways
-    /// (H_V = `mesh.geometry.loss_factor`, reference/physics.md §2.1), held at ≥ 1e-6; the
-    /// conversion every μ-law (`coulomb`, `din3990`, …) uses.
+    /// (H_V = `mesh.geometry.loss_factor`; P_VZP = P_in μ H_V after Niemann & Winter), held
+    /// at ≥ 1e-6; the conversion every μ-law (`coulomb`, `din3990`, …) uses.
     pub fn of_coefficient(mu: f64, mesh: &MeshState) -> Self {
         Self::symmetric((1.0 - mu * mesh.geometry.loss_factor).max(1e-6))
     }

@@ -11,9 +11,10 @@ use crate::validate::require_efficiency;
 /// rows `[|ω_A|, η_mf1, η_mf2, τ_bf1, τ_bf2]` — speed of wheel A relative to the carrier
 /// (rad/s), mesh efficiency when A drives and when B drives, no-load (bearing) friction torque
 /// referred to A for each direction (N·m). Linear interpolation in |ω_A|, linear extrapolation
-/// from the last two rows (one row: constant). The quadrant rules of reference/physics.md §5.3
-/// follow from [`MeshLosses::friction_force`]; at rest the table's first-row values set the
-/// static limit of the stuck mode (the gear can lock). Source: Pelchen, Schweiger & Otter 2002.
+/// from the last two rows (one row: constant). LossyGear's four quadrant rules follow from
+/// [`MeshLosses::friction_force`]; at rest the table's first-row values set the static limit
+/// of the stuck mode (the gear can lock). Source: Pelchen, Schweiger & Otter 2002 (MSL
+/// `LossyGear`).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct LossTable {

@@ -2,7 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-/// Lubricant type and its factor X_L (ISO/TR 13989-2 clause 5.1, reference/physics.md §1.1).
+/// Lubricant type and its factor X_L (ISO/TR 13989-2 clause 5.1).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "snake_case")]
 pub enum Lubricant {

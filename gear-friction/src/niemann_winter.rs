@@ -14,7 +14,8 @@ use crate::MeshLosses;
 /// in m/s, ρ_C (= ρ_redC) in mm, η_oil in mPa·s, R_a in µm. No load or speed clamps, but
 /// below `minimum_sum_velocity` μ is held, and that value sets the static limit of the stuck
 /// mode. The mesh loses μ H_V of the transmitted power. Parameters in SI (Pa·s, m, m/s).
-/// Source: reference/physics.md §1.4 (GEARpie `CONTACT.py`).
+/// Source: Niemann & Winter, Maschinenelemente II, after Schlenk (FZG), as implemented in
+/// GEARpie (`CLASSES/CONTACT.py`).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct NiemannWinter {
@@ -39,7 +40,7 @@ fn default_minimum_sum_velocity() -> f64 {
 }
 
 impl Default for NiemannWinter {
-    /// 10 mPa·s, R_a = 0.5 µm, X_L = 1 (the worked example of reference/physics.md §2.6).
+    /// 10 mPa·s, R_a = 0.5 µm, X_L = 1 (the worked example of docs/friction.md).
     fn default() -> Self {
         Self {
             viscosity: 0.010,

@@ -22,8 +22,8 @@ use crate::FixedEfficiency;
 /// Use it where a drive has many meshes whose relative speeds hover around zero together
 /// (the planets of a differential driving straight): with stiction each re-stick can trigger
 /// the break-away of the adjacent mesh, and the Forward/Stuck/Backward machines of the
-/// elastic planets chatter (paper §3.1 and §6). With `base` = Coulomb(μ) this is exactly the
-/// paper's Eq. (1) ([`crate::Regularized`]).
+/// elastic planets chatter (paper §3.1 and §6; docs/decisions.md §12). With `base` =
+/// Coulomb(μ) this is exactly the paper's Eq. (1) ([`crate::Regularized`]).
 ///
 /// In files the base law is the field `base`:
 /// `{"law": "smoothed", "base": {"law": "din3990", …}, "reference_speed": 1e-4}`.

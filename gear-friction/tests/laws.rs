@@ -1,5 +1,5 @@
-//! The friction laws at the worked example of reference/physics.md §2.6, their power balance,
-//! and bad input.
+//! The friction laws at the worked example of docs/friction.md, their power balance, and bad
+//! input.
 
 use approx::assert_relative_eq;
 use gear_core::{

@@ -6,9 +6,10 @@
 //! forces come out of the contact forces (van der Linden & Tobolář 2015, §2.5).
 //!
 //! The equations M(q) u̇ = Q(q, u, t) are integrated by diffsol's stiff solvers (BDF by
-//! default, ESDIRK34 and TR-BDF2 selectable) under a hybrid layer: element guards are root functions,
-//! located events switch element modes and restart the integrator with a consistent
-//! derivative, signal breakpoints restart it too, and output is interpolated on a grid.
+//! default, ESDIRK34 and TR-BDF2 selectable) under a hybrid layer: element guards are root
+//! functions, located events switch element modes and restart the integrator with a
+//! consistent derivative, signal breakpoints restart it too, and output is interpolated on a
+//! grid.
 //!
 //! ## Example: a spur pair on fixed bearings
 //!

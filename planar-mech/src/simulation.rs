@@ -1,6 +1,6 @@
-//! The hybrid simulation: diffsol's stiff integrators (BDF, ESDIRK34) stepped by hand, with
-//! located events (element guards), mode switches, restarts at signal breakpoints, dense
-//! output on a fixed grid, and statistics.
+//! The hybrid simulation: diffsol's stiff integrators (BDF, ESDIRK34, TR-BDF2) stepped by
+//! hand, with located events (element guards), mode switches, restarts at signal breakpoints,
+//! dense output on a fixed grid, and statistics.
 
 use std::cell::RefCell;
 

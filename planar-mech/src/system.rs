@@ -415,16 +415,10 @@ impl Dynamics {
     }
 
     /// Jacobian-vector product (∂f/∂x) v by a central difference,
-    /// (f(x + εv) − f(x − εv)) / 2ε with the absolute step ε = √ε_mach / ‖v‖∞.
-    ///
-    /// Central, not forward: the Newton matrix I − c ∂f/∂x of a drive with stiff meshes next to
-    /// a slow vehicle is so ill-conditioned that the O(ε) error of a forward difference (≈ 1e-8
-    /// relative) made BDF's Newton iteration diverge with a freshly built Jacobian — half of all
-    /// steps failed and the step size collapsed to ~1e-5 s (docs/decisions.md §14); the O(ε²)
-    /// central difference costs one more RHS per product and removes it. The step is absolute:
-    /// the forces depend on differences of angles that grow without bound, so a step relative to
-    /// the largest state (a wheel turned 10³ rad) would perturb a mesh by far more than its
-    /// load-smoothing scale (§11).
+    /// (f(x + εv) − f(x − εv)) / 2ε with the absolute step ε = √ε_mach / ‖v‖∞
+    /// (independent of the size of the state), into `jv`; `v` and `jv` have the state's
+    /// length. Two RHS evaluations per product, truncation error O(ε²), no allocation; zero
+    /// for v = 0. Why central and why an absolute step: docs/decisions.md §5, §11 and §14.
     pub fn jacobian_vector(&mut self, t: f64, x: &[f64], v: &[f64], jv: &mut [f64]) {
         self.counters.jvp += 1;
         let v_max = v.iter().fold(0.0f64, |m, &a| m.max(a.abs()));

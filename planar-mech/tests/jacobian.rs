@@ -1,5 +1,6 @@
-//! The Jacobian-vector product stays accurate on wheels that have turned far: the forward
-//! difference steps in absolute terms, not relative to the largest state.
+//! The Jacobian-vector product stays accurate on wheels that have turned far: the central
+//! difference steps in absolute terms, not relative to the largest state
+//! (docs/decisions.md §11).
 
 mod common;
 

@@ -16,10 +16,8 @@ use crate::GearMesh;
 /// the carrier: every mesh's relative rotation ω_A − ω_B is a fixed multiple r_i of the first
 /// mesh's, r_i = c_i / c_0 with c_i = ω'_A − ω'_B from the rolling condition
 /// r_bA ω'_A ± r_bB ω'_B = 0 in the carrier frame (ω' = ω − ω_carrier). One stuck mesh
-/// already locks the set, so per-mesh machines fight each other: the share of the holding
-/// moment of a second stuck mesh is set by µm tooth deflections, swings at the tooth modes and
-/// breaks it loose within microseconds — the chatter of docs/decisions.md §15. Here one
-/// Forward / Stuck / Backward machine runs on the first mesh's ω_A − ω_B:
+/// already locks the set, so the set has one Forward / Stuck / Backward machine, on the first
+/// mesh's ω_A − ω_B, instead of one per mesh (why: docs/decisions.md §16):
 /// - stuck, the first mesh's wheels are locked (the lock moment M is solved with the
 ///   accelerations; the stiff teeth hold the rest of the set) and the set holds while
 ///   −L_b ≤ M ≤ L_f, the limits of all meshes referred to the first by virtual work:
@@ -29,7 +27,7 @@ use crate::GearMesh;
 /// The meshes the lock does not hold move by their elastic deflection while the set is stuck
 /// (≈ 1e-5 rad/s under a load ramp); the speed hysteresis w_small should exceed that, or a
 /// mesh may slide against the set's direction right after a break-away (its friction then
-/// briefly feeds power in; docs/decisions.md §16).
+/// briefly feeds power in).
 ///
 /// Flank (backlash) and load-direction modes stay per mesh. Requires the meshes to form one
 /// connected set whose centre lines turn together (one carrier); channels and events are the
