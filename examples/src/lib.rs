@@ -3,14 +3,12 @@
 //! Runnable examples: each reproduces a published reference model or a figure of
 //! van der Linden & Tobolář (2015) from the library's parts. Every example binary takes
 //! `--out DIR` (default `out/`) and `--quick`, writes `DIR/<example>.csv` and prints solver
-//! statistics; `gearsim` runs scenario files (`docs/scenarios.md`).
+//! statistics; the models are model files run by the `gearsim` library (`docs/scenarios.md`).
 #![deny(missing_docs)]
 
 pub mod cli;
 pub mod figures;
-pub mod gearsim;
 pub mod models;
-pub mod plot;
 pub mod reference;
 
 // Name the law crates once so their registrations (typetag, catalogue) are linked.

@@ -36,6 +36,10 @@ pub enum FrictionMode {
     Stuck(f64),
 }
 
+/// The overlap of the flanks, in base pitches, below which an assembled mesh is taken as
+/// fitting (rounding of the wheel positions); a larger overlap is a [`GearError::Misfit`].
+pub const ASSEMBLY_TOLERANCE: f64 = 1e-9;
+
 /// Load scale F_h = 100 N below which event-free friction sees a smoothed load magnitude:
 /// s·F with s = tanh(F/F_h) instead of |F|, so friction ∝ load has no kink at a load reversal.
 /// Above 2 F_h the load is |F| within 4 % (within 1e-9 above 11 F_h); below, the friction is
@@ -151,6 +155,24 @@ where
     pub fn assemble_at(&mut self, a: &WheelState, b: &WheelState) -> Result<(), GearError> {
         let d = (b.position - a.position).norm();
         let g = self.pair.at_centre_distance(d)?;
+        let misfit = |reason: String| GearError::Misfit {
+            distance: d,
+            nominal: self.pair.nominal_centre_distance,
+            reason,
+        };
+        // A negative clearance is an overlap of the flanks in the assembled state.
+        if g.geometric_clearance < -ASSEMBLY_TOLERANCE * self.pair.base_pitch {
+            return Err(misfit(format!(
+                "the teeth would overlap by {:.3e} m per flank",
+                -g.geometric_clearance
+            )));
+        }
+        if g.transverse_contact_ratio < 1.0 {
+            return Err(misfit(format!(
+                "the transverse contact ratio there is {:.3} < 1 (no continuous contact)",
+                g.transverse_contact_ratio
+            )));
+        }
         self.assembly_offset = MeshKinematics::raw_transmission(&self.pair, a, b);
         self.clearance = self.backlash > 0.0 || g.geometric_clearance > 1e-9 * self.pair.base_pitch;
         Ok(())

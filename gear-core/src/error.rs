@@ -32,6 +32,20 @@ pub enum GearError {
         /// The limit the distance must exceed, m.
         limit: f64,
     },
+    /// The wheels are placed where their teeth cannot mesh: closer than the nominal centre
+    /// distance a₀ (the teeth would overlap) or so far apart that the contact ratio ε_α < 1.
+    #[error(
+        "the wheels are {distance} m apart, but their geometry needs the nominal centre \
+         distance a₀ = {nominal} m: {reason}"
+    )]
+    Misfit {
+        /// The actual centre distance, m.
+        distance: f64,
+        /// The nominal (backlash-free) centre distance a₀, m.
+        nominal: f64,
+        /// What goes wrong there.
+        reason: String,
+    },
 }
 
 /// Checks that `value` is finite and strictly positive.

@@ -51,3 +51,6 @@ pub use wheel::{Toothing, Wheel, WheelParameters};
 
 /// Re-exported so law crates can register catalogue entries without naming the dependency.
 pub use inventory;
+
+/// The version of this crate (results record it as provenance).
+pub const VERSION: &str = env!("CARGO_PKG_VERSION");

@@ -53,3 +53,6 @@ pub(crate) fn invalid(field: &str, value: f64, requirement: &'static str) -> Gea
         requirement,
     }
 }
+
+/// The version of this crate (results record it as provenance).
+pub const VERSION: &str = env!("CARGO_PKG_VERSION");

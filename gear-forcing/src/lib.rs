@@ -54,3 +54,6 @@ pub use wheel_choice::Wheel;
 /// Default line-of-action angle ψ of [`Eccentricity`] and [`Misalignment`]: 20° (the
 /// standard pressure angle), rad.
 pub const DEFAULT_LINE_OF_ACTION_ANGLE: f64 = 20f64.to_radians();
+
+/// The version of this crate (results record it as provenance).
+pub const VERSION: &str = env!("CARGO_PKG_VERSION");

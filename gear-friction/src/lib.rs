@@ -56,3 +56,6 @@ pub use no_friction::NoFriction;
 pub use regularized::Regularized;
 pub use smoothed::Smoothed;
 pub use viscous::{Viscous, ViscousSpeed};
+
+/// The version of this crate (results record it as provenance).
+pub const VERSION: &str = env!("CARGO_PKG_VERSION");

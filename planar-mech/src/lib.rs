@@ -69,3 +69,6 @@ pub use signal::Signal;
 pub use simulation::{simulate, Method, SimulationOptions};
 pub use system::Dynamics;
 pub use tree::{Anchor, BodyTable, FrameState, Kinematics};
+
+/// The version of this crate (results record it as provenance).
+pub const VERSION: &str = env!("CARGO_PKG_VERSION");

@@ -89,7 +89,14 @@ impl Run {
     }
 
     /// Writes the MAT v4 file of [`write_mat`](Run::write_mat) to any writer.
-    pub fn write_mat_to<W: Write>(&self, mut w: W) -> io::Result<()> {
+    pub fn write_mat_to<W: Write>(&self, w: W) -> io::Result<()> {
+        self.write_mat_with_text(w, &[])
+    }
+
+    /// Writes the MAT v4 file of [`write_mat`](Run::write_mat) followed by one text matrix
+    /// per `(name, text)` (a single column holding the text, e.g. a JSON provenance record;
+    /// readers of the trajectory layout ignore matrices they do not know).
+    pub fn write_mat_with_text<W: Write>(&self, mut w: W, texts: &[(&str, &str)]) -> io::Result<()> {
         let rows = self.time.len();
         if self.columns.len() != self.channels.len() {
             return Err(invalid(format!(
@@ -182,6 +189,9 @@ impl Run {
                 &mut w,
                 std::iter::once(t).chain(trajectories.iter().map(|c| c[row])),
             )?;
+        }
+        for (name, text) in texts {
+            text_columns(&mut w, name, &[text])?;
         }
         Ok(())
     }

@@ -21,6 +21,16 @@ impl ModelBuilder {
         Self::default()
     }
 
+    /// The names of the bodies added so far, in order.
+    pub fn body_names(&self) -> impl Iterator<Item = &str> {
+        self.bodies.iter().map(|b| b.name.as_str())
+    }
+
+    /// The names of the elements added so far, in order.
+    pub fn element_names(&self) -> impl Iterator<Item = &str> {
+        self.elements.iter().map(|e| e.name())
+    }
+
     /// Sets the gravitational acceleration in the plane, m/s² (default zero).
     pub fn gravity(&mut self, g: [f64; 2]) -> &mut Self {
         self.gravity = g;
@@ -124,5 +134,33 @@ impl Model {
     /// The elements of the model.
     pub fn elements(&self) -> &[Box<dyn ForceElement>] {
         &self.elements
+    }
+
+    /// The channels a run of this model records, with units, in the order of a run's
+    /// columns: every body's `phi` and `w` (and, where it or a descendant has mass, `x`, `y`,
+    /// `vx`, `vy`, `bearing.fx`, `bearing.fy`), then every element's channels.
+    pub fn channels(&self) -> Vec<(String, &'static str)> {
+        let mut channels = vec![];
+        let has_position = self.tree.has_position_channels();
+        for (b, &pos) in self.tree.bodies.iter().zip(&has_position) {
+            channels.push((format!("{}.phi", b.name), "rad"));
+            channels.push((format!("{}.w", b.name), "rad/s"));
+            if pos {
+                for (c, unit) in [
+                    ("x", "m"),
+                    ("y", "m"),
+                    ("vx", "m/s"),
+                    ("vy", "m/s"),
+                    ("bearing.fx", "N"),
+                    ("bearing.fy", "N"),
+                ] {
+                    channels.push((format!("{}.{c}", b.name), unit));
+                }
+            }
+        }
+        for e in &self.elements {
+            channels.extend(e.channels().into_iter().map(|c| (c.name, c.unit)));
+        }
+        channels
     }
 }

@@ -4,7 +4,7 @@ use std::io::Write;
 use std::path::Path;
 
 /// One located event: an element changed its mode.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Event {
     /// Event time, s.
     pub time: f64,
@@ -15,7 +15,7 @@ pub struct Event {
 }
 
 /// Work done by the integrator.
-#[derive(Debug, Clone, Default, PartialEq)]
+#[derive(Debug, Clone, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Statistics {
     /// Accepted internal steps.
     pub steps: usize,

@@ -343,35 +343,8 @@ struct Recorder {
 
 impl Recorder {
     fn new(system: &Dynamics) -> Self {
-        let tree = &system.model.tree;
-        // A body has meaningful position channels when it or a descendant has mass.
-        let mut subtree_mass: Vec<f64> = tree.bodies.iter().map(|b| b.mass).collect();
-        for (i, b) in tree.bodies.iter().enumerate().rev() {
-            if let Some(p) = b.parent {
-                subtree_mass[p] += subtree_mass[i];
-            }
-        }
-        let has_position: Vec<bool> = subtree_mass.iter().map(|&m| m > 0.0).collect();
-        let mut channels = vec![];
-        for (b, &pos) in tree.bodies.iter().zip(&has_position) {
-            channels.push((format!("{}.phi", b.name), "rad"));
-            channels.push((format!("{}.w", b.name), "rad/s"));
-            if pos {
-                for (c, unit) in [
-                    ("x", "m"),
-                    ("y", "m"),
-                    ("vx", "m/s"),
-                    ("vy", "m/s"),
-                    ("bearing.fx", "N"),
-                    ("bearing.fy", "N"),
-                ] {
-                    channels.push((format!("{}.{c}", b.name), unit));
-                }
-            }
-        }
-        for e in &system.model.elements {
-            channels.extend(e.channels().into_iter().map(|c| (c.name, c.unit)));
-        }
+        let has_position = system.model.tree.has_position_channels();
+        let channels = system.model.channels();
         let columns = vec![vec![]; channels.len()];
         let elements = system.model.elements.len();
         Self {

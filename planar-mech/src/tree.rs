@@ -87,6 +87,17 @@ fn finite(field: String, v: f64) -> Result<f64, ModelError> {
 }
 
 impl Tree {
+    /// Per body: whether it has meaningful position channels (it or a descendant has mass).
+    pub(crate) fn has_position_channels(&self) -> Vec<bool> {
+        let mut subtree_mass: Vec<f64> = self.bodies.iter().map(|b| b.mass).collect();
+        for (i, b) in self.bodies.iter().enumerate().rev() {
+            if let Some(p) = b.parent {
+                subtree_mass[p] += subtree_mass[i];
+            }
+        }
+        subtree_mass.iter().map(|&m| m > 0.0).collect()
+    }
+
     /// Validates the specs, resolves parents, detects cycles and orders the bodies.
     pub fn new(specs: &[BodySpec]) -> Result<Self, ModelError> {
         let mut by_name: HashMap<&str, usize> = HashMap::new();

@@ -71,3 +71,6 @@ pub use wheel_road::WheelRoad;
 
 /// Re-exported for `inventory::submit!` of tyre-law catalogue entries in other crates.
 pub use inventory;
+
+/// The version of this crate (results record it as provenance).
+pub const VERSION: &str = env!("CARGO_PKG_VERSION");

@@ -14,13 +14,7 @@ use vehicle::tvd::{add_tvd, ideal, MeshConfiguration, TvdError, TvdParameters};
 
 fn config(friction: Box<dyn FrictionLaw>) -> MeshConfiguration {
     let stiffness: Box<dyn StiffnessLaw> = Box::new(Linear::default());
-    MeshConfiguration {
-        name: "test".into(),
-        friction,
-        stiffness,
-        backlash: 0.0,
-        forcing: BTreeMap::<String, Box<dyn ForcingError>>::new(),
-    }
+    MeshConfiguration::uniform("test", friction, stiffness, 0.0)
 }
 
 /// The drive with its outputs coupled to shafts turning at prescribed speeds, torques

@@ -20,7 +20,7 @@ use planar_mech::Run;
 use super::car_runs::{scenario_runs, ScenarioRuns, OUTPUT_INTERVAL};
 use super::measures::{order_amplitude, Uniform};
 use crate::cli::ExampleArgs;
-use crate::plot::{draw, Axis, Figure, LegendPosition, Panel, Series};
+use gearsim::plot::{draw, Axis, Figure, LegendPosition, Panel, Series};
 
 /// What a car figure plots.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -23,7 +23,7 @@ use super::involute_outline::{circle, place, tooth_outline};
 use super::mesh_phase::meshing_phase;
 use crate::cli::ExampleArgs;
 use crate::models::epicyclic;
-use crate::plot::{draw, Axis, Dash, Figure, LegendPosition, LineStyle, Panel, Series, PALETTE};
+use gearsim::plot::{draw, Axis, Dash, Figure, LegendPosition, LineStyle, Panel, Series, PALETTE};
 
 /// The example's name: the stem of its files.
 pub const NAME: &str = "fig05_epicyclic_geometry";

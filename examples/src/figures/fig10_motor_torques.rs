@@ -19,7 +19,7 @@ use vehicle::tvd::paper_maneuver::{diff_motor_torque, main_motor_torque};
 use vehicle::MotorParameters;
 
 use crate::cli::ExampleArgs;
-use crate::plot::{draw, Axis, Figure, Panel, Series};
+use gearsim::plot::{draw, Axis, Figure, Panel, Series};
 
 /// The example's name: the stem of its files.
 pub const NAME: &str = "fig10_motor_torques";

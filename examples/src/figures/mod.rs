@@ -1,5 +1,5 @@
 //! The paper's figures as examples: each runs its model and writes `<figure>.csv`, `.png`
-//! and `.svg` (see [`crate::plot`]).
+//! and `.svg` (see [`gearsim::plot`]).
 
 pub mod car_figures;
 pub mod car_runs;

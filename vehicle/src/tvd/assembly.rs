@@ -4,7 +4,7 @@ use gear_core::{ForcingError, GearContact, PairGeometry, Wheel};
 use gear_forcing::NoError;
 use planar_mech::{BodySpec, GearMesh, GearSet, Joint, ModelBuilder, RotationalSpringDamper};
 
-use super::configuration::MeshConfiguration;
+use super::configuration::{MeshConfiguration, TvdUnit};
 use super::error::TvdError;
 
 /// Collects the drive's parts into a model under a name prefix.
@@ -14,6 +14,8 @@ pub(crate) struct Assembly<'a> {
     pub density: f64,
     pub prefix: &'a str,
     pub meshes: Vec<String>,
+    /// The unit whose parts are being added (selects its law overrides).
+    pub unit: TvdUnit,
 }
 
 impl Assembly<'_> {
@@ -75,7 +77,7 @@ impl Assembly<'_> {
     }
 
     /// The mesh `name` between bodies `a` and `b` with wheels `wheel_a`, `wheel_b`, built
-    /// with the configuration's laws (not yet added).
+    /// with the configuration's laws for this mesh of the current unit (not yet added).
     pub fn gear_mesh(
         &mut self,
         name: &str,
@@ -90,13 +92,14 @@ impl Assembly<'_> {
             .get(&full)
             .cloned()
             .unwrap_or_else(|| Box::new(NoError));
+        let (friction, stiffness, backlash) = self.config.laws_of(self.unit, &full);
         let contact = GearContact::new(
             pair,
-            self.config.friction.clone(),
-            self.config.stiffness.clone(),
+            dyn_clone::clone_box(friction),
+            dyn_clone::clone_box(stiffness),
             forcing,
         )
-        .with_backlash(self.config.backlash)
+        .with_backlash(backlash)
         .map_err(TvdError::gear(&full))?;
         self.meshes.push(full.clone());
         Ok(GearMesh::new(&full, a, b, contact))

@@ -82,9 +82,23 @@ impl TvdCarRun {
     /// steering and this run's driveshafts, the drive (prefix `tvd`) coupled to the vehicle's
     /// drive outputs by the drive's unit couplings, and the two motors.
     pub fn model(&self, drive: &TvdParameters) -> Result<(Model, TvdPorts), TvdError> {
+        let mut m = ModelBuilder::new();
+        let ports = self.add_to(&mut m, drive, &VehicleParameters::default())?;
+        Ok((m.build()?, ports))
+    }
+
+    /// Adds the car to `m`: the vehicle `vehicle` with free steering and this run's driveshafts
+    /// (they replace `vehicle.driveshaft`), the drive `drive` (prefix `tvd`) coupled to the
+    /// vehicle's drive outputs by the drive's unit couplings, and the two motors (1 ms lag).
+    pub fn add_to(
+        &self,
+        m: &mut ModelBuilder,
+        drive: &TvdParameters,
+        vehicle: &VehicleParameters,
+    ) -> Result<TvdPorts, TvdError> {
         let parameters = VehicleParameters {
             driveshaft: self.driveshaft,
-            ..VehicleParameters::default()
+            ..vehicle.clone()
         };
         let maneuver = Maneuver {
             drive: DriveInput::External,
@@ -92,11 +106,10 @@ impl TvdCarRun {
             initial_speed: self.initial_speed,
             ..Maneuver::default()
         };
-        let mut m = ModelBuilder::new();
         Vehicle::new(parameters, maneuver)
-            .add_to(&mut m)
+            .add_to(m)
             .map_err(|e| TvdError::Model(e.into()))?;
-        let ports = add_tvd(&mut m, drive, &self.configuration, "tvd")?;
+        let ports = add_tvd(m, drive, &self.configuration, "tvd")?;
         let c = drive.coupling;
         for (output, name, drive_shaft) in [
             (&ports.left_output, "tvd.coupling_left", DRIVES[0]),
@@ -124,7 +137,7 @@ impl TvdCarRun {
             self.diff_motor.clone(),
             1e-3,
         ));
-        Ok((m.build()?, ports))
+        Ok(ports)
     }
 }
 

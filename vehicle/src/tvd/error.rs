@@ -59,6 +59,16 @@ pub enum TvdError {
         /// The parser's message (names the field).
         message: String,
     },
+    /// A mesh configuration names a mesh the drive does not have (`forcing`, `meshes` keys).
+    #[error("field `{field}`: unknown mesh `{name}`, expected one of {}", known.iter().map(|m| format!("`{m}`")).collect::<Vec<_>>().join(", "))]
+    UnknownMesh {
+        /// The configuration field, e.g. `forcing.tvd.spur9`.
+        field: String,
+        /// The unknown name.
+        name: String,
+        /// The drive's mesh names.
+        known: Vec<String>,
+    },
     /// The planar model rejected the assembly.
     #[error(transparent)]
     Model(#[from] ModelError),

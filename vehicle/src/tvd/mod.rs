@@ -21,7 +21,7 @@ mod spur_train;
 mod superimposing;
 
 pub use car::{paper_figures, TvdCarRun, TvdCarScenario, DIFF_MOTOR, MAIN_MOTOR};
-pub use configuration::{table1, MeshConfiguration};
+pub use configuration::{table1, MeshConfiguration, MeshLaws, TvdUnit};
 pub use error::TvdError;
 pub use parameters::{
     CouplingParameters, GearData, RavigneauxParameters, SpurTrainParameters,
@@ -75,10 +75,27 @@ pub fn add_tvd(
         density: parameters.density,
         prefix,
         meshes: vec![],
+        unit: TvdUnit::SpurTrain,
     };
     let spur = spur_train::add(&mut asm, &parameters.spur_train, [-0.3, 0.0])?;
+    asm.unit = TvdUnit::Ravigneaux;
     let diff = ravigneaux::add(&mut asm, parameters, [0.0, 0.0])?;
+    asm.unit = TvdUnit::Superimposing;
     let sup = superimposing::add(&mut asm, &parameters.superimposing, [0.3, 0.0])?;
+    for (field, name) in config
+        .forcing
+        .keys()
+        .map(|k| ("forcing", k))
+        .chain(config.meshes.keys().map(|k| ("meshes", k)))
+    {
+        if !asm.meshes.contains(name) {
+            return Err(TvdError::UnknownMesh {
+                field: format!("{field}.{name}"),
+                name: name.clone(),
+                known: asm.meshes.clone(),
+            });
+        }
+    }
     let c = parameters.coupling;
     asm.coupling(
         "coupling_input",

@@ -1,15 +1,17 @@
-//! The optional `options` of a scenario: any [`SimulationOptions`] field except `end_time`
-//! (a scenario gives that at the top level).
+//! The `simulation` section of a model file: the end time and overrides of any other
+//! [`SimulationOptions`] field.
 
 use planar_mech::{Method, SimulationOptions};
 use serde::{Deserialize, Serialize};
 
-/// Overrides of the [`SimulationOptions`] defaults; absent fields keep the default
-/// (output every 1 ms, rtol 1e-6, atol 1e-9, BDF, …). A misspelt or unknown field
-/// (also `end_time`, which belongs at the top level) is an error.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+/// The simulated time and overrides of the [`SimulationOptions`] defaults; absent fields keep
+/// the default (output every 1 ms, rtol 1e-6, atol 1e-9, BDF, …). A misspelt or unknown
+/// field is an error.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct OptionsSpec {
+pub struct SimulationSpec {
+    /// Simulated time from t = 0, s.
+    pub end_time: f64,
     /// Interval of the output grid, s.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub output_interval: Option<f64>,
@@ -36,12 +38,35 @@ pub struct OptionsSpec {
     pub chatter_window: Option<f64>,
 }
 
-impl OptionsSpec {
-    /// The simulation options ending at `end_time`: the defaults with these overrides.
-    pub fn resolve(&self, end_time: f64) -> SimulationOptions {
+impl SimulationSpec {
+    /// Runs to `end_time` with the default options.
+    pub fn until(end_time: f64) -> Self {
+        Self::from_options(&SimulationOptions {
+            end_time,
+            ..SimulationOptions::default()
+        })
+    }
+
+    /// Every field given: the options as they are.
+    pub fn from_options(o: &SimulationOptions) -> Self {
+        Self {
+            end_time: o.end_time,
+            output_interval: Some(o.output_interval),
+            rtol: Some(o.rtol),
+            atol: Some(o.atol),
+            method: Some(o.method),
+            max_steps: Some(o.max_steps),
+            initial_step: Some(o.initial_step),
+            chatter_events: Some(o.chatter_events),
+            chatter_window: Some(o.chatter_window),
+        }
+    }
+
+    /// The simulation options: the defaults with these overrides.
+    pub fn resolve(&self) -> SimulationOptions {
         let d = SimulationOptions::default();
         SimulationOptions {
-            end_time,
+            end_time: self.end_time,
             output_interval: self.output_interval.unwrap_or(d.output_interval),
             rtol: self.rtol.unwrap_or(d.rtol),
             atol: self.atol.unwrap_or(d.atol),

@@ -1,5 +1,5 @@
-//! The figure font: DejaVu Sans, shipped in `examples/assets/` (Bitstream Vera licence, see
-//! `examples/assets/DejaVuSans-LICENSE.txt`) and registered with plotters once per process.
+//! The figure font: DejaVu Sans, shipped in `gearsim/assets/` (Bitstream Vera licence, see
+//! `gearsim/assets/DejaVuSans-LICENSE.txt`) and registered with plotters once per process.
 
 use std::sync::OnceLock;
 

@@ -1,36 +1,37 @@
-//! What can go wrong in `gearsim`, and the exit code each gives: 2 for wrong input (the
-//! scenario file, a law name), 1 for a model that cannot be built or simulated or results
-//! that cannot be written.
+//! What can go wrong in `gearsim`, and the exit code each gives: 2 for wrong input (a model
+//! file that does not parse or describes no valid model, a law name), 1 for a simulation that
+//! fails or results that cannot be read or written.
 
 use std::fmt;
 use std::path::PathBuf;
 
 use super::catalogue::LawKind;
 
-/// Exit code of wrong input: a bad scenario file, an unknown law name (clap uses 2 for bad
+/// Exit code of wrong input: a bad model file, an unknown law name (clap uses 2 for bad
 /// arguments too).
 pub const EXIT_INPUT: u8 = 2;
-/// Exit code of a model or simulation error, or results that cannot be written.
+/// Exit code of a simulation error, or results that cannot be read or written.
 pub const EXIT_RUN: u8 = 1;
 
-/// A scenario file that does not parse: where (file, line, column, field) and what.
+/// A model file that does not parse or describes no valid model: where (file, line,
+/// column, field) and what.
 #[derive(Debug, Clone, PartialEq, Eq)]
-pub struct ScenarioError {
+pub struct FileError {
     /// The file as given on the command line.
     pub file: String,
     /// Line, 1-based.
     pub line: usize,
     /// Column, 1-based.
     pub column: usize,
-    /// The dotted path of the field in the file (`configuration.friction.law`); empty for the
-    /// top level.
+    /// The path of the field in the file (`elements[2].friction.law`); empty for the top
+    /// level.
     pub field: String,
-    /// What is wrong (serde's message: names the unknown variant or field, the missing field,
-    /// the expected type).
+    /// What is wrong (serde's message names the unknown variant or field, the missing field,
+    /// the expected type; the model's checks name the body, element or value).
     pub message: String,
 }
 
-impl fmt::Display for ScenarioError {
+impl fmt::Display for FileError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(f, "{}:{}:{}: ", self.file, self.line, self.column)?;
         if self.field.is_empty() {
@@ -42,20 +43,27 @@ impl fmt::Display for ScenarioError {
     }
 }
 
-impl std::error::Error for ScenarioError {}
+impl std::error::Error for FileError {}
 
 /// An error of a `gearsim` command.
 #[derive(Debug)]
 pub enum GearsimError {
-    /// The scenario file cannot be read (exit code 2).
+    /// A file cannot be read (exit code 2).
     Read {
         /// The file.
         file: PathBuf,
         /// Why.
         source: std::io::Error,
     },
-    /// The scenario file does not parse (exit code 2).
-    Scenario(ScenarioError),
+    /// A file's name has neither of the extensions `.json` and `.toml` (exit code 2).
+    UnknownFormat {
+        /// The file.
+        file: PathBuf,
+    },
+    /// A model file does not parse or describes no valid model (exit code 2).
+    File(FileError),
+    /// A result file cannot be read or has no such channel (exit code 2).
+    Result(String),
     /// No law of that name is linked in (exit code 2).
     UnknownLaw {
         /// The name asked for.
@@ -72,8 +80,10 @@ pub enum GearsimError {
         /// The kinds that have it.
         kinds: Vec<LawKind>,
     },
-    /// The model cannot be built or simulated (exit code 1).
-    Model(String),
+    /// The simulation fails (exit code 1).
+    Simulation(String),
+    /// A catalogued law's default cannot be serialised (exit code 1; a bug of that law).
+    Catalogue(String),
     /// The results cannot be written (exit code 1).
     Write {
         /// The file.
@@ -88,10 +98,14 @@ impl GearsimError {
     pub fn exit_code(&self) -> u8 {
         match self {
             GearsimError::Read { .. }
-            | GearsimError::Scenario(_)
+            | GearsimError::UnknownFormat { .. }
+            | GearsimError::File(_)
+            | GearsimError::Result(_)
             | GearsimError::UnknownLaw { .. }
             | GearsimError::AmbiguousLaw { .. } => EXIT_INPUT,
-            GearsimError::Model(_) | GearsimError::Write { .. } => EXIT_RUN,
+            GearsimError::Simulation(_) | GearsimError::Catalogue(_) | GearsimError::Write { .. } => {
+                EXIT_RUN
+            }
         }
     }
 }
@@ -102,7 +116,13 @@ impl fmt::Display for GearsimError {
             GearsimError::Read { file, source } => {
                 write!(f, "cannot read {}: {source}", file.display())
             }
-            GearsimError::Scenario(e) => write!(f, "{e}"),
+            GearsimError::UnknownFormat { file } => write!(
+                f,
+                "{}: unknown file format: the name must end in `.json` or `.toml`",
+                file.display()
+            ),
+            GearsimError::File(e) => write!(f, "{e}"),
+            GearsimError::Result(message) => write!(f, "{message}"),
             GearsimError::UnknownLaw { name, kind, known } => {
                 let kind = kind.map(|k| format!("{} ", k.name())).unwrap_or_default();
                 write!(f, "unknown {kind}law `{name}`; known laws: {known}")
@@ -116,7 +136,9 @@ impl fmt::Display for GearsimError {
                     kinds.join("|")
                 )
             }
-            GearsimError::Model(message) => write!(f, "{message}"),
+            GearsimError::Simulation(message) | GearsimError::Catalogue(message) => {
+                write!(f, "{message}")
+            }
             GearsimError::Write { file, source } => {
                 write!(f, "cannot write {}: {source}", file.display())
             }
@@ -128,14 +150,14 @@ impl std::error::Error for GearsimError {
     fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
         match self {
             GearsimError::Read { source, .. } | GearsimError::Write { source, .. } => Some(source),
-            GearsimError::Scenario(e) => Some(e),
+            GearsimError::File(e) => Some(e),
             _ => None,
         }
     }
 }
 
-impl From<ScenarioError> for GearsimError {
-    fn from(e: ScenarioError) -> Self {
-        GearsimError::Scenario(e)
+impl From<FileError> for GearsimError {
+    fn from(e: FileError) -> Self {
+        GearsimError::File(e)
     }
 }

@@ -3,7 +3,7 @@
 //! Sans is registered once, see [`font`]).
 //!
 //! ```no_run
-//! use examples::plot::{draw, Axis, Figure, Panel, Series};
+//! use gearsim::plot::{draw, Axis, Figure, Panel, Series};
 //!
 //! let t: Vec<f64> = (0..=100).map(|i| 0.01 * f64::from(i)).collect();
 //! let panel = Panel::new(Axis::new("time", "s"), Axis::new("torque", "N·m"))

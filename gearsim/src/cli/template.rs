@@ -1,7 +1,7 @@
 //! `gearsim template LAW`: a law's default instance in the scenario format.
 
-use super::catalogue::{entries, find, LawKind};
-use super::error::GearsimError;
+use crate::catalogue::{entries, find, LawKind};
+use crate::error::GearsimError;
 
 /// The default instance of the law `name` as pretty JSON (`{"law": NAME, ...}`), searched in
 /// all four catalogues (or only in `kind`'s). An unknown name is an error listing the known
@@ -11,7 +11,7 @@ pub fn template(name: &str, kind: Option<LawKind>) -> Result<String, GearsimErro
     match found.as_slice() {
         [entry] => {
             let text = entry.template().map_err(|e| {
-                GearsimError::Model(format!("cannot serialise the default of {entry:?}: {e}"))
+                GearsimError::Catalogue(format!("cannot serialise the default of {entry:?}: {e}"))
             })?;
             Ok(text + "\n")
         }

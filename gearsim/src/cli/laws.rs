@@ -2,7 +2,7 @@
 
 use std::fmt::Write;
 
-use super::catalogue::{entries_of, LawKind};
+use crate::catalogue::{entries_of, LawKind};
 
 /// The listing: per kind a heading with the count, then one line per law, `NAME  SUMMARY`.
 /// Laws of linked user crates appear like the library's (namespaced names, `crate::Type`).
@@ -27,7 +27,7 @@ pub fn listing() -> String {
         }
     }
     text.push_str(
-        "\nUse a law in a scenario as {\"law\": NAME, ...}; `gearsim template NAME` prints its defaults.\n",
+        "\nUse a law in a model file as {\"law\": NAME, ...}; `gearsim template NAME` prints its defaults.\n",
     );
     text
 }

@@ -1,0 +1,75 @@
+//! The command line of `gearsim` (clap derive).
+
+use std::path::PathBuf;
+
+use clap::{Parser, Subcommand};
+
+use crate::catalogue::LawKind;
+use crate::result::Format;
+
+/// Gear-train and torque-vectoring-drive simulations from model files.
+#[derive(Debug, Clone, Parser)]
+#[command(name = "gearsim", version)]
+pub struct Cli {
+    /// What to do.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// The subcommands.
+#[derive(Debug, Clone, Subcommand)]
+pub enum Command {
+    /// Lists every friction, stiffness, forcing and tyre law linked in, with its summary.
+    Laws,
+    /// Prints the default instance of a law in the model-file format (JSON).
+    Template {
+        /// The law's name, as in `{"law": NAME, ...}` (see `gearsim laws`).
+        law: String,
+        /// The kind of law, for names that several kinds use (`none`, `table`).
+        #[arg(long, value_enum)]
+        kind: Option<LawKind>,
+    },
+    /// Runs a model file and writes its results with their provenance.
+    Run {
+        /// The model file (`.json` or `.toml`, docs/scenarios.md).
+        model: PathBuf,
+        /// Directory for the result file `<model stem>.csv` or `.mat`.
+        #[arg(long, default_value = "out")]
+        out: PathBuf,
+        /// Result file format.
+        #[arg(long, value_enum, default_value_t = Format::Csv)]
+        format: Format,
+    },
+    /// Checks a model file and prints the model it describes: bodies, elements, channels.
+    Check {
+        /// The model file.
+        model: PathBuf,
+    },
+    /// Lists the channels of a CSV result with their units.
+    Channels {
+        /// The result file (`.csv`).
+        result: PathBuf,
+    },
+    /// Prints the fully resolved model file that produced a result (from its provenance).
+    Model {
+        /// The result file (`.csv`).
+        result: PathBuf,
+    },
+    /// Plots channels of a CSV result (PNG and SVG), one panel per unit.
+    Plot {
+        /// The result file (`.csv`).
+        result: PathBuf,
+        /// The channels, comma separated (`gearsim channels` lists them).
+        #[arg(long, value_delimiter = ',', required = true)]
+        channels: Vec<String>,
+        /// Start of the time window, s.
+        #[arg(long)]
+        from: Option<f64>,
+        /// End of the time window, s.
+        #[arg(long)]
+        to: Option<f64>,
+        /// The figure: `fig.png` writes `fig.png` and `fig.svg`.
+        #[arg(long, default_value = "plot.png")]
+        out: PathBuf,
+    },
+}

@@ -1,0 +1,85 @@
+//! The `gearsim` command: run model files, inspect and plot results, list the law catalogue,
+//! print law templates.
+//!
+//! ```text
+//! gearsim laws                                   # every friction, stiffness, forcing and tyre law
+//! gearsim template din3990 [--kind friction]     # a default instance in the model-file format
+//! gearsim run MODEL.json|MODEL.toml --out DIR [--format csv|mat]
+//! gearsim check MODEL                            # build without simulating: bodies, elements, channels
+//! gearsim channels RESULT.csv                    # the channels with units
+//! gearsim model RESULT.csv                       # the resolved model that produced the result
+//! gearsim plot RESULT.csv --channels a,b [--from T0 --to T1] --out fig.png
+//! ```
+//!
+//! Exit codes: 0 on success, 2 for wrong input (a bad model file, an unknown law name, bad
+//! arguments), 1 when a simulation fails or results cannot be written
+//! ([`GearsimError::exit_code`]).
+//!
+//! Laws from user crates are listed and accepted in model files only if the final binary
+//! links those crates. A user's own `gearsim` is five lines (docs/extending.md):
+//!
+//! ```no_run
+//! use std::process::ExitCode;
+//!
+//! fn main() -> ExitCode {
+//!     // my_laws::link();  // name the crate with the user's laws so that they are linked
+//!     gearsim::cli::main()
+//! }
+//! ```
+
+mod args;
+mod inspect;
+mod laws;
+mod run;
+mod template;
+
+use std::io::Write;
+use std::process::ExitCode;
+
+use clap::Parser;
+
+pub use args::{Cli, Command};
+
+use crate::error::GearsimError;
+
+/// Parses the process's arguments and runs the command: output to stdout, an error to stderr
+/// (prefixed `gearsim: `) with its exit code.
+pub fn main() -> ExitCode {
+    execute(Cli::parse())
+}
+
+/// Runs a parsed command (see [`main`]).
+pub fn execute(cli: Cli) -> ExitCode {
+    let result = match cli.command {
+        Command::Laws => Ok(laws::listing()),
+        Command::Template { law, kind } => template::template(&law, kind),
+        Command::Run { model, out, format } => run::run(&model, &out, format),
+        Command::Check { model } => run::check(&model),
+        Command::Channels { result } => inspect::channels(&result),
+        Command::Model { result } => inspect::model(&result),
+        Command::Plot {
+            result,
+            channels,
+            from,
+            to,
+            out,
+        } => inspect::plot(&result, &channels, from, to, &out),
+    };
+    match result {
+        Ok(text) => match std::io::stdout().write_all(text.as_bytes()) {
+            Ok(()) => ExitCode::SUCCESS,
+            // A closed pipe (`gearsim laws | head`) is the reader's choice, not an error.
+            Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => ExitCode::SUCCESS,
+            Err(e) => {
+                eprintln!("gearsim: cannot write to stdout: {e}");
+                ExitCode::from(crate::error::EXIT_RUN)
+            }
+        },
+        Err(e) => report(&e),
+    }
+}
+
+fn report(e: &GearsimError) -> ExitCode {
+    eprintln!("gearsim: {e}");
+    ExitCode::from(e.exit_code())
+}
