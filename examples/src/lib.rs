@@ -8,6 +8,7 @@
 
 pub mod cli;
 pub mod figures;
+pub mod model_files;
 pub mod models;
 pub mod reference;
 
