@@ -1,0 +1,187 @@
+//! Results carry their provenance: the CSV's sidecar and the MAT file's `provenance` matrix
+//! hold the fully resolved model, the crate versions, the options and the statistics;
+//! re-running the embedded model gives the same result bit for bit. `channels`, `model` and
+//! `plot` read results back; a failed run leaves no stale result.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+use gearsim::result::{read_result, Provenance};
+
+fn gearsim(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_gearsim"))
+        .args(args)
+        .output()
+        .expect("cannot start gearsim")
+}
+
+fn temp_dir(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("gearsim-results-{}-{name}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn ok(o: &Output) -> String {
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+fn examples_model(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../examples/models")
+        .join(name)
+}
+
+#[test]
+fn rerunning_the_embedded_model_reproduces_the_result_bit_for_bit() {
+    let dir = temp_dir("round_trip");
+    let model = examples_model("two_stage_planetary.toml");
+    let first = dir.join("first");
+    ok(&gearsim(&[
+        "run",
+        model.to_str().unwrap(),
+        "--out",
+        first.to_str().unwrap(),
+    ]));
+    let csv = first.join("two_stage_planetary.csv");
+    let record: Provenance = serde_json::from_str(
+        &std::fs::read_to_string(first.join("two_stage_planetary.provenance.json")).unwrap(),
+    )
+    .unwrap();
+    assert!(
+        record.producer.starts_with("gearsim "),
+        "{}",
+        record.producer
+    );
+    for krate in ["gear-core", "planar-mech", "vehicle", "gearsim"] {
+        assert!(record.crates.contains_key(krate), "{:?}", record.crates);
+    }
+    // Defaults written out: every solver option, the mesh's default forcing law.
+    let s = &record.model.simulation;
+    assert!(s.method.is_some() && s.max_steps.is_some() && s.chatter_window.is_some());
+    assert_eq!(record.rows, read_result(&csv).unwrap().time.len());
+    assert!(record.statistics.steps > 0 && record.events > 0);
+
+    // `gearsim model RESULT` prints the embedded model; running it gives the same CSV.
+    let text = ok(&gearsim(&["model", csv.to_str().unwrap()]));
+    let again = dir.join("two_stage_planetary.json");
+    std::fs::write(&again, text).unwrap();
+    let second = dir.join("second");
+    ok(&gearsim(&[
+        "run",
+        again.to_str().unwrap(),
+        "--out",
+        second.to_str().unwrap(),
+    ]));
+    let (a, b) = (
+        std::fs::read(&csv).unwrap(),
+        std::fs::read(second.join("two_stage_planetary.csv")).unwrap(),
+    );
+    assert!(a == b, "the rerun differs from the original result");
+}
+
+#[test]
+fn mat_results_hold_the_provenance() {
+    let dir = temp_dir("mat");
+    let model = examples_model("backlash.json");
+    ok(&gearsim(&[
+        "run",
+        model.to_str().unwrap(),
+        "--out",
+        dir.to_str().unwrap(),
+        "--format",
+        "mat",
+    ]));
+    let bytes = std::fs::read(dir.join("backlash.mat")).unwrap();
+    let text = String::from_utf8_lossy(&bytes);
+    let start = text.find("{\n  \"producer\"").expect("a provenance matrix");
+    let end = text[start..].find("\n}").unwrap() + start + 2;
+    let record: Provenance = serde_json::from_str(&text[start..end]).unwrap();
+    assert_eq!(record.model.elements.len(), 2);
+    assert!(!dir.join("backlash.provenance.json").exists());
+}
+
+#[test]
+fn channels_and_plot_read_a_result() {
+    let dir = temp_dir("inspect");
+    let model = examples_model("backlash.json");
+    ok(&gearsim(&[
+        "run",
+        model.to_str().unwrap(),
+        "--out",
+        dir.to_str().unwrap(),
+    ]));
+    let csv = dir.join("backlash.csv");
+    let listing = ok(&gearsim(&["channels", csv.to_str().unwrap()]));
+    assert!(
+        listing.contains("springDamper.phi_rel [rad]\n"),
+        "{listing}"
+    );
+    assert!(listing.contains("4 channels, "), "{listing}");
+    let fig = dir.join("fig.png");
+    ok(&gearsim(&[
+        "plot",
+        csv.to_str().unwrap(),
+        "--channels",
+        "springDamper.phi_rel,elastoBacklash.phi_rel,springDamper.w_rel",
+        "--from",
+        "0.1",
+        "--to",
+        "0.5",
+        "--out",
+        fig.to_str().unwrap(),
+    ]));
+    assert!(std::fs::metadata(&fig).unwrap().len() > 10_000);
+    assert!(std::fs::metadata(dir.join("fig.svg")).unwrap().len() > 1_000);
+    let o = gearsim(&[
+        "plot",
+        csv.to_str().unwrap(),
+        "--channels",
+        "nothing",
+        "--out",
+        fig.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("no channel `nothing`"));
+}
+
+#[test]
+fn a_failed_run_removes_the_stale_result() {
+    let dir = temp_dir("stale");
+    let model = dir.join("spin.json");
+    let write = |max_steps: usize| {
+        std::fs::write(
+            &model,
+            format!(
+                r#"{{"bodies": [{{"name": "s", "mass": 0.0, "inertia": 1.0, "parent": "housing",
+                   "joint": {{"joint": "revolute", "offset": [0.0, 0.0]}}}}],
+                 "elements": [{{"element": "rotational_spring_damper", "name": "k", "a": "housing",
+                   "b": "s", "stiffness": 1e6, "damping": 1.0}}],
+                 "simulation": {{"end_time": 1.0, "max_steps": {max_steps}}}}}"#
+            ),
+        )
+        .unwrap()
+    };
+    write(1_000_000);
+    ok(&gearsim(&[
+        "run",
+        model.to_str().unwrap(),
+        "--out",
+        dir.to_str().unwrap(),
+    ]));
+    assert!(dir.join("spin.csv").exists() && dir.join("spin.provenance.json").exists());
+    write(5);
+    let o = gearsim(&[
+        "run",
+        model.to_str().unwrap(),
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert_eq!(
+        o.status.code(),
+        Some(1),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    assert!(!dir.join("spin.csv").exists() && !dir.join("spin.provenance.json").exists());
+}
