@@ -1,7 +1,9 @@
 //! Out-of-tree use: a fresh crate outside the workspace, with path dependencies on our crates,
 //! defines its own friction law (typetag-registered under a namespaced name, with a catalogue
 //! entry), builds a spur pair with it, simulates and prints the steady pinion speed — proving
-//! the public API is enough (nothing needed is `pub(crate)`).
+//! the public API is enough (nothing needed is `pub(crate)`). A second fresh crate ships its
+//! own five-line `gearsim` with its law linked, lists the law with `laws` and runs a model
+//! file that uses it.
 //!
 //! The crate gets a copy of the workspace's Cargo.lock (the same dependency versions) and builds
 //! into the workspace's target directory with the workspace's dev profile, so it reuses the
@@ -119,16 +121,16 @@ fn toml_path(path: &Path) -> String {
     )
 }
 
-fn manifest(workspace: &Path) -> String {
+fn manifest(workspace: &Path, name: &str, crates: &[&str]) -> String {
     let dep = |name: &str| {
         format!(
             "{name} = {{ path = {} }}\n",
             toml_path(&workspace.join(name))
         )
     };
-    let mut s = String::from(
+    let s = String::from(
         "[package]\n\
-         name = \"my-drive\"\n\
+         name = \"{name}\"\n\
          version = \"0.1.0\"\n\
          edition = \"2021\"\n\
          publish = false\n\n\
@@ -136,12 +138,8 @@ fn manifest(workspace: &Path) -> String {
          [workspace]\n\n\
          [dependencies]\n",
     );
-    for name in [
-        "gear-core",
-        "gear-elasticity",
-        "gear-forcing",
-        "planar-mech",
-    ] {
+    let mut s = s.replace("{name}", name);
+    for name in crates {
         s.push_str(&dep(name));
     }
     s.push_str(
@@ -177,17 +175,51 @@ fn target_dir(workspace: &Path) -> PathBuf {
         .unwrap_or_else(|| workspace.join("target"))
 }
 
-fn cargo_run(dir: &Path, target: &Path, offline: bool) -> Output {
+fn cargo_run(dir: &Path, target: &Path, offline: bool, args: &[&str]) -> Output {
     let cargo = std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into());
     let mut cmd = Command::new(cargo);
     cmd.arg("run").arg("--quiet");
     if offline {
         cmd.arg("--offline");
     }
-    cmd.current_dir(dir)
+    cmd.args(args)
+        .current_dir(dir)
         .env("CARGO_TARGET_DIR", target)
         .output()
         .expect("could not start cargo")
+}
+
+/// `cargo run` in `dir` (offline first, online if a dependency is not cached); panics with
+/// cargo's output unless it succeeds; returns stdout.
+fn cargo_run_ok(dir: &Path, target: &Path, args: &[&str]) -> String {
+    let started = std::time::Instant::now();
+    let mut out = cargo_run(dir, target, true, args);
+    if !out.status.success() && String::from_utf8_lossy(&out.stderr).contains("offline") {
+        out = cargo_run(dir, target, false, args);
+    }
+    let stdout = String::from_utf8_lossy(&out.stdout).to_string();
+    let stderr = String::from_utf8_lossy(&out.stderr).to_string();
+    println!(
+        "cargo run {args:?} in {} ({:.1} s, target {}):\n{stdout}{stderr}",
+        dir.display(),
+        started.elapsed().as_secs_f64(),
+        target.display()
+    );
+    assert!(out.status.success(), "the fresh crate failed: {stderr}");
+    stdout
+}
+
+/// A fresh crate at `dir` with `files` (path, text), the given dependencies and the workspace's
+/// Cargo.lock.
+fn fresh_crate(workspace: &Path, dir: &Path, name: &str, crates: &[&str], files: &[(&str, &str)]) {
+    let _ = std::fs::remove_dir_all(dir);
+    for (path, text) in files {
+        let path = dir.join(path);
+        std::fs::create_dir_all(path.parent().unwrap()).unwrap();
+        std::fs::write(path, text).unwrap();
+    }
+    std::fs::write(dir.join("Cargo.toml"), manifest(workspace, name, crates)).unwrap();
+    std::fs::copy(workspace.join("Cargo.lock"), dir.join("Cargo.lock")).unwrap();
 }
 
 #[test]
@@ -195,29 +227,20 @@ fn a_fresh_crate_builds_and_simulates_a_spur_pair_with_its_own_law() {
     let manifest_dir = Path::new(env!("CARGO_MANIFEST_DIR"));
     let workspace = manifest_dir.parent().expect("examples/ has a parent");
     let dir = std::env::temp_dir().join(format!("gear-out-of-tree-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(dir.join("src")).unwrap();
-    std::fs::write(dir.join("Cargo.toml"), manifest(workspace)).unwrap();
-    std::fs::write(dir.join("src/main.rs"), MAIN).unwrap();
-    std::fs::copy(workspace.join("Cargo.lock"), dir.join("Cargo.lock")).unwrap();
-    let target = target_dir(workspace);
-
-    let started = std::time::Instant::now();
-    let mut out = cargo_run(&dir, &target, true);
-    let stderr = String::from_utf8_lossy(&out.stderr).to_string();
-    if !out.status.success() && stderr.contains("offline") {
-        // A dependency missing from the local registry cache: let cargo fetch it.
-        out = cargo_run(&dir, &target, false);
-    }
-    let stdout = String::from_utf8_lossy(&out.stdout).to_string();
-    let stderr = String::from_utf8_lossy(&out.stderr).to_string();
-    println!(
-        "cargo run in {} ({:.1} s, target {}):\n{stdout}{stderr}",
-        dir.display(),
-        started.elapsed().as_secs_f64(),
-        target.display()
+    let crates = [
+        "gear-core",
+        "gear-elasticity",
+        "gear-forcing",
+        "planar-mech",
+    ];
+    fresh_crate(
+        workspace,
+        &dir,
+        "my-drive",
+        &crates,
+        &[("src/main.rs", MAIN)],
     );
-    assert!(out.status.success(), "the fresh crate failed: {stderr}");
+    let stdout = cargo_run_ok(&dir, &target_dir(workspace), &[]);
 
     // Its law is linked and listed (and only its own: it names no law crate of ours).
     let laws: Vec<&str> = stdout
@@ -238,5 +261,132 @@ fn a_fresh_crate_builds_and_simulates_a_spur_pair_with_its_own_law() {
         (w - expected) / expected
     );
     assert!((w - expected).abs() < 1e-8 * expected, "{w} vs {expected}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// The user's law crate: a friction law and its catalogue entry, and `link()` for binaries.
+const LAWS: &str = r##"//! A user's tooth-friction law.
+
+use gear_core::catalogue::FrictionLawEntry;
+use gear_core::{FrictionLaw, GearError, MeshState};
+use serde::{Deserialize, Serialize};
+
+/// Viscous tooth friction F_t = c |v_g| (N), c in N·s/m.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SpeedDrag {
+    coefficient: f64,
+}
+
+#[typetag::serde(name = "my_laws::SpeedDrag")]
+impl FrictionLaw for SpeedDrag {
+    fn sliding_force(&self, mesh: &MeshState) -> f64 {
+        self.coefficient * mesh.sliding_speed.abs()
+    }
+
+    fn validate(&self) -> Result<(), GearError> {
+        gear_core::require_non_negative("coefficient", self.coefficient).map(|_| ())
+    }
+}
+
+gear_core::inventory::submit! {
+    FrictionLawEntry {
+        name: "my_laws::SpeedDrag",
+        summary: "viscous tooth friction F_t = c |v_g| (out-of-tree gearsim test)",
+        default: || Box::new(SpeedDrag { coefficient: 1e4 }),
+    }
+}
+
+/// Names this crate so that a binary links its registrations.
+#[inline(never)]
+pub fn link() {}
+"##;
+
+/// The user's own `gearsim`: five lines.
+const USER_GEARSIM: &str = "use std::process::ExitCode;
+
+fn main() -> ExitCode {
+    my_laws::link();
+    gearsim::cli::main()
+}
+";
+
+/// A spur pair whose mesh uses the user's law (the pair and drive of [`MAIN`]).
+const USER_MODEL: &str = r#"{
+  "bodies": [
+    {"name": "pinion", "mass": 0.2, "inertia": 1e-4, "parent": "housing",
+     "joint": {"joint": "revolute", "offset": [0.0, 0.0]}},
+    {"name": "wheel", "mass": 0.8, "inertia": 4e-4, "parent": "housing",
+     "joint": {"joint": "revolute", "offset": [0.06, 0.0]}}
+  ],
+  "elements": [
+    {"element": "gear_mesh", "name": "mesh",
+     "wheel_a": {"body": "pinion", "teeth": 20, "module": 0.002, "pressure_angle": 0.3490658503988659, "face_width": 0.02},
+     "wheel_b": {"body": "wheel", "teeth": 40, "module": 0.002, "pressure_angle": 0.3490658503988659, "face_width": 0.02},
+     "friction": {"law": "my_laws::SpeedDrag", "coefficient": 1e4},
+     "stiffness": {"law": "linear", "stiffness_per_width": 5e9, "damping_per_width": 1e5}},
+    {"element": "applied_torque", "name": "drive", "body": "pinion",
+     "torque": {"signal": "constant", "value": 1.0}}
+  ],
+  "simulation": {"end_time": 0.05, "rtol": 1e-9, "atol": 1e-12},
+  "output": {"channels": ["pinion.w"]}
+}
+"#;
+
+#[test]
+fn a_user_crate_ships_its_own_gearsim_with_its_law() {
+    let manifest_dir = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let workspace = manifest_dir.parent().expect("examples/ has a parent");
+    let dir = std::env::temp_dir().join(format!("gear-out-of-tree-cli-{}", std::process::id()));
+    fresh_crate(
+        workspace,
+        &dir,
+        "my-laws",
+        &["gear-core", "gearsim"],
+        &[
+            ("src/lib.rs", LAWS),
+            ("src/bin/gearsim.rs", USER_GEARSIM),
+            ("model.json", USER_MODEL),
+        ],
+    );
+    let target = target_dir(workspace);
+    let laws = cargo_run_ok(&dir, &target, &["--bin", "gearsim", "--", "laws"]);
+    let line = laws
+        .lines()
+        .find(|l| l.split_whitespace().next() == Some("my_laws::SpeedDrag"))
+        .unwrap_or_else(|| panic!("the user's law is not listed:\n{laws}"));
+    assert!(line.contains("out-of-tree gearsim test"), "{line}");
+    assert!(
+        laws.contains("din3990"),
+        "the library's laws are listed too"
+    );
+
+    let out = dir.join("out");
+    let report = cargo_run_ok(
+        &dir,
+        &target,
+        &[
+            "--bin",
+            "gearsim",
+            "--",
+            "run",
+            "model.json",
+            "--out",
+            out.to_str().unwrap(),
+        ],
+    );
+    assert!(report.contains("solver statistics"), "{report}");
+    let csv = std::fs::read_to_string(out.join("model.csv")).unwrap();
+    let w: f64 = csv
+        .lines()
+        .last()
+        .and_then(|l| l.split(',').nth(1))
+        .and_then(|v| v.parse().ok())
+        .expect("a pinion.w column");
+    // The same steady state as the Rust model of the first test (the drive power is the
+    // friction loss), reached through the model file.
+    let expected = expected_pinion_speed();
+    println!("steady pinion speed from the model file {w:.9} rad/s, closed form {expected:.9}");
+    assert!((w - expected).abs() < 1e-6 * expected, "{w} vs {expected}");
     let _ = std::fs::remove_dir_all(&dir);
 }
