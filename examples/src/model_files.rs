@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 
 use gearsim::model::LoadedModel;
 use gearsim::GearsimError;
-use planar_mech::Model;
+use planar_mech::{Model, Run};
 
 /// The folder of the shipped model files, `examples/models`.
 pub fn models_dir() -> PathBuf {
@@ -20,4 +20,16 @@ pub fn load(name: &str) -> Result<LoadedModel, GearsimError> {
 /// Builds the planar-mech model of `examples/models/<name>`.
 pub fn model(name: &str) -> Result<Model, GearsimError> {
     load(name)?.build()
+}
+
+/// Simulates `examples/models/<name>` with the options of its `simulation` section, the end
+/// time replaced by `end_time` when given (an example's `--quick`); the run keeps every
+/// channel of the model.
+pub fn simulate(name: &str, end_time: Option<f64>) -> Result<Run, Box<dyn std::error::Error>> {
+    let file = load(name)?;
+    let mut options = file.model.simulation.resolve();
+    if let Some(end) = end_time {
+        options.end_time = end;
+    }
+    Ok(planar_mech::simulate(file.build()?, &options)?)
 }
