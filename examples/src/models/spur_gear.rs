@@ -6,58 +6,28 @@
 //! elastic mesh (k = 1e8 N/m, near-critical damping 700 N·s/m, static deflection ~1e-7 rad).
 //! Reference signals: `gearA.phi`, `gearB_Bearing.phi` (= −φ_B, the bearing angle of the
 //! reference, which is mounted the other way round) and `gearwheelExternal.phi_gear` (the
-//! centre-line angle, constant 0).
+//! centre-line angle, constant 0). The model is `examples/models/spur_gear.json`.
 
-use gear_core::{GearContact, PairGeometry, WheelParameters};
-use gear_elasticity::Linear;
-use gear_forcing::NoError;
-use gear_friction::NoFriction;
-use planar_mech::{
-    simulate, AppliedTorque, BodySpec, GearMesh, Joint, Model, ModelBuilder, Motion, Run, Signal,
-    HOUSING,
-};
+use planar_mech::{Model, Run};
 
 use crate::cli::ExampleArgs;
-use crate::reference::planar_mechanics_options;
+use crate::model_files;
 
-/// The reference file in `shared/reference`.
+/// The model file in `examples/models`.
+pub const MODEL_FILE: &str = "spur_gear.json";
+/// The reference file in the reference folder.
 pub const REFERENCE: &str =
     "planarmechanics-2.0.0-alpha/PlanarMechanics.GearComponents.Examples.SpurGear.csv";
 
-/// Builds the model.
+/// Builds the model from its file.
 pub fn model() -> Result<Model, Box<dyn std::error::Error>> {
-    let wheel = WheelParameters::external(100, 0.02, 20f64.to_radians(), 0.02);
-    let pair = PairGeometry::new(wheel.build("gearA")?, wheel.build("gearB")?)?;
-    let face_width = 0.02;
-    let law = Linear::new(1e8 / face_width, 700.0 / face_width)?;
-    let contact = GearContact::new(pair, Box::new(NoFriction), Box::new(law), Box::new(NoError));
-    let mut m = ModelBuilder::new();
-    m.body(
-        BodySpec::new("gearA", 1.0, 1e-3, HOUSING, Joint::revolute(0.0, 0.0)).driven(
-            Motion::Speed {
-                signal: Signal::constant(1.0),
-            },
-        ),
-    )
-    .body(BodySpec::new("gearB", 1.0, 1e-3, HOUSING, Joint::revolute(2.0, 0.0)).moving(&[-1.0]))
-    .element(GearMesh::new(
-        "gearwheelExternal",
-        "gearA",
-        "gearB",
-        contact,
-    ))
-    .element(AppliedTorque::new(
-        "torque",
-        "gearB",
-        Signal::constant(10.0),
-    ));
-    Ok(m.build()?)
+    Ok(model_files::model(MODEL_FILE)?)
 }
 
-/// Runs the example and writes `spur_gear.csv` with the reference's column names.
+/// Runs the model file (10 s; `--quick` 1 s) and writes `spur_gear.csv` with the reference's
+/// column names.
 pub fn run(args: &ExampleArgs) -> Result<Run, Box<dyn std::error::Error>> {
-    let end = if args.quick { 1.0 } else { 10.0 };
-    let mut run = simulate(model()?, &planar_mechanics_options(end, 10.0))?;
+    let mut run = model_files::simulate(MODEL_FILE, args.quick.then_some(1.0))?;
     let bearing: Vec<f64> = run
         .channel("gearB.phi")
         .ok_or("no gearB.phi")?
