@@ -2,21 +2,20 @@
 //! 60 teeth driven at −2 rad/s, one planet of 18 teeth on a bearing on the carrier, module
 //! 2 mm, 20°, face width 20 mm, the paper's linear mesh (20e6 N/m, 20e3 N·s/m per mm); sun,
 //! carrier and ring on bearings to the housing, a 20 N·m load on the carrier. Solid steel
-//! wheels; the carrier arm is 0.5 kg, 5e-4 kg·m².
+//! wheels; the carrier arm is 0.5 kg, 5e-4 kg·m². The model is `examples/models/epicyclic.json`
+//! (the constants below describe it).
 //!
 //! Written channels: `sun.w`, `planet.w`, `carrier.w`, `ring.w` (rad/s); `sun.tau`, `ring.tau`,
 //! `carrier.tau` (N·m) — the torque each member receives from the meshes (the carrier's through
 //! the planet bearing) — and the planet's bearing force `planet.bearing.fx`, `.fy` (N).
 
-use gear_core::{PairGeometry, WheelParameters};
-use planar_mech::{
-    simulate, AppliedTorque, BodySpec, GearMesh, Joint, Model, ModelBuilder, Motion, Run, Signal,
-    SimulationOptions, HOUSING,
-};
+use planar_mech::{Model, Run};
 
-use super::{paper_contact, steel_disc};
 use crate::cli::ExampleArgs;
+use crate::model_files;
 
+/// The model file in `examples/models`.
+pub const MODEL_FILE: &str = "epicyclic.json";
 /// Sun, planet and ring teeth.
 pub const TEETH: (u32, u32, u32) = (24, 18, 60);
 /// Prescribed sun and ring speeds, rad/s.
@@ -38,70 +37,15 @@ pub const CHANNELS: [&str; 11] = [
     "planet_ring.force",
 ];
 
-/// Builds the model.
+/// Builds the model from its file.
 pub fn model() -> Result<Model, Box<dyn std::error::Error>> {
-    let (z_s, z_p, z_r) = TEETH;
-    let (alpha, m_n, b) = (20f64.to_radians(), 2e-3, 0.02);
-    let sun = WheelParameters::external(z_s, m_n, alpha, b).build("sun")?;
-    let planet = WheelParameters::external(z_p, m_n, alpha, b).build("planet")?;
-    let ring = WheelParameters::internal(z_r, m_n, alpha, b).build("ring")?;
-    let sun_planet = PairGeometry::new(sun.clone(), planet.clone())?;
-    let planet_ring = PairGeometry::new(planet.clone(), ring.clone())?;
-    let arm = sun_planet.nominal_centre_distance;
-    let (w_s, w_r) = SPEEDS;
-    let ratio = f64::from(z_r) / f64::from(z_s);
-    let w_c = (w_s + ratio * w_r) / (1.0 + ratio);
-    let w_p_rel = -(f64::from(z_s) / f64::from(z_p)) * (w_s - w_c);
-    let (m_s, j_s) = steel_disc(sun.reference_radius, b);
-    let (m_p, j_p) = steel_disc(planet.reference_radius, b);
-    let mut m = ModelBuilder::new();
-    m.body(
-        BodySpec::new("sun", m_s, j_s, HOUSING, Joint::revolute(0.0, 0.0)).driven(Motion::Speed {
-            signal: Signal::constant(w_s),
-        }),
-    )
-    .body(
-        BodySpec::new("ring", 1.0, 4e-3, HOUSING, Joint::revolute(0.0, 0.0)).driven(
-            Motion::Speed {
-                signal: Signal::constant(w_r),
-            },
-        ),
-    )
-    .body(BodySpec::new("carrier", 0.5, 5e-4, HOUSING, Joint::revolute(0.0, 0.0)).moving(&[w_c]))
-    .body(
-        BodySpec::new("planet", m_p, j_p, "carrier", Joint::revolute(arm, 0.0)).moving(&[w_p_rel]),
-    )
-    .element(GearMesh::new(
-        "sun_planet",
-        "sun",
-        "planet",
-        paper_contact(sun_planet),
-    ))
-    .element(GearMesh::new(
-        "planet_ring",
-        "planet",
-        "ring",
-        paper_contact(planet_ring),
-    ))
-    .element(AppliedTorque::new(
-        "load",
-        "carrier",
-        Signal::constant(-LOAD),
-    ));
-    Ok(m.build()?)
+    Ok(model_files::model(MODEL_FILE)?)
 }
 
-/// Runs the example and writes `epicyclic.csv`.
+/// Runs the model file (0.5 s; `--quick` 0.05 s), derives the members' torques and writes
+/// `epicyclic.csv`.
 pub fn run(args: &ExampleArgs) -> Result<Run, Box<dyn std::error::Error>> {
-    let end = if args.quick { 0.05 } else { 0.5 };
-    let mut run = simulate(
-        model()?,
-        &SimulationOptions {
-            rtol: 1e-9,
-            atol: 1e-12,
-            ..SimulationOptions::new(end, end / 1000.0)
-        },
-    )?;
+    let mut run = model_files::simulate(MODEL_FILE, args.quick.then_some(0.05))?;
     let get = |n: &str| {
         run.channel(n)
             .map(|c| c.to_vec())
@@ -126,4 +70,65 @@ pub fn run(args: &ExampleArgs) -> Result<Run, Box<dyn std::error::Error>> {
     let columns: Vec<(&str, &str)> = CHANNELS.iter().map(|n| (*n, *n)).collect();
     run.write_csv_channels(&args.out.join("epicyclic.csv"), &columns)?;
     Ok(run)
+}
+
+#[cfg(test)]
+mod tests {
+    use gear_core::PairGeometry;
+    use gearsim::model::ElementSpec;
+    use planar_mech::{Motion, Signal};
+
+    use super::*;
+    use crate::models::steel_disc;
+
+    /// The file's numbers are those the constants and the geometry give: the teeth, the
+    /// prescribed speeds, the load, the steel discs, the carrier arm and the kinematic start
+    /// speeds of carrier and planet.
+    #[test]
+    fn the_model_file_agrees_with_the_constants_and_the_geometry() {
+        let file = model_files::load(MODEL_FILE).unwrap().model;
+        let body = |n: &str| file.bodies.iter().find(|b| b.name == n).unwrap();
+        let element = |n: &str| file.elements.iter().find(|e| e.name() == n).unwrap();
+        let mesh = |n: &str| match element(n) {
+            ElementSpec::GearMesh(m) => m,
+            _ => panic!("{n} is not a gear mesh"),
+        };
+        let (sp, pr) = (mesh("sun_planet"), mesh("planet_ring"));
+        let (z_s, z_p, z_r) = TEETH;
+        assert_eq!((sp.wheel_a.teeth, sp.wheel_b.teeth), (z_s, z_p));
+        assert_eq!((pr.wheel_a.teeth, pr.wheel_b.teeth), (z_p, z_r));
+        assert_eq!(sp.wheel_b, pr.wheel_a);
+        for w in [&sp.wheel_a, &sp.wheel_b, &pr.wheel_b] {
+            let geometry = (w.module, w.pressure_angle, w.face_width);
+            assert_eq!(geometry, (2e-3, 20f64.to_radians(), 0.02), "{}", w.body);
+        }
+        let sun = sp.wheel_a.parameters().build("sun").unwrap();
+        let planet = sp.wheel_b.parameters().build("planet").unwrap();
+        let b = sun.face_width();
+        for (name, wheel) in [("sun", &sun), ("planet", &planet)] {
+            let (m, j) = steel_disc(wheel.reference_radius, b);
+            assert_eq!((body(name).mass, body(name).inertia), (m, j), "{name}");
+        }
+        let arm = PairGeometry::new(sun, planet)
+            .unwrap()
+            .nominal_centre_distance;
+        assert_eq!(body("planet").joint.offset().x, arm);
+        let speed = |n: &str| match &body(n).motion[..] {
+            [Motion::Speed {
+                signal: Signal::Constant { value },
+            }] => *value,
+            other => panic!("{n}: {other:?}"),
+        };
+        let (w_s, w_r) = SPEEDS;
+        assert_eq!((speed("sun"), speed("ring")), (w_s, w_r));
+        let ratio = f64::from(z_r) / f64::from(z_s);
+        let w_c = (w_s + ratio * w_r) / (1.0 + ratio);
+        let w_p_rel = -(f64::from(z_s) / f64::from(z_p)) * (w_s - w_c);
+        assert_eq!(body("carrier").initial_speed, [w_c]);
+        assert_eq!(body("planet").initial_speed, [w_p_rel]);
+        match element("load") {
+            ElementSpec::AppliedTorque(t) => assert_eq!(t.torque, Signal::constant(-LOAD)),
+            _ => panic!("load is not an applied torque"),
+        }
+    }
 }
