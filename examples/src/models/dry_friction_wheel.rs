@@ -6,17 +6,17 @@
 //! μ_A = 0.8 at 0.1 m/s, μ_S = 0.4 at 0.3 m/s) whose spin shaft (J = 1 kg·m²) is driven by a
 //! constant 2 N·m. No gravity. The wheel spins up, drives the arm round and slides outward
 //! (s from 1 to 3.44 m in 20 s). Reference signals: `body.phi`, `inertia.phi`, `inertia.w`,
-//! `prismatic.s`, `prismatic.v`, `revolute.w`.
+//! `prismatic.s`, `prismatic.v`, `revolute.w`. The model is
+//! `examples/models/dry_friction_wheel.json`.
 
-use planar_mech::{
-    simulate, AppliedTorque, BodySpec, Joint, Model, ModelBuilder, Run, Signal, HOUSING,
-};
-use vehicle::{DryFriction, WheelRoad};
+use planar_mech::{Model, Run};
 
 use crate::cli::ExampleArgs;
-use crate::reference::planar_mechanics_options;
+use crate::model_files;
 
-/// The reference file in `shared/reference`.
+/// The model file in `examples/models`.
+pub const MODEL_FILE: &str = "dry_friction_wheel.json";
+/// The reference file in the reference folder.
 pub const REFERENCE: &str =
     "planarmechanics-2.0.0-alpha/PlanarMechanics.VehicleComponents.Examples.TestDryFrictionWheel.csv";
 
@@ -30,54 +30,15 @@ pub const SIGNALS: [&str; 6] = [
     "revolute.w",
 ];
 
-/// Builds the model.
+/// Builds the model from its file.
 pub fn model() -> Result<Model, Box<dyn std::error::Error>> {
-    let law = DryFriction::new(0.8, 0.4, 0.1, 0.3)?;
-    let mut m = ModelBuilder::new();
-    m.body(BodySpec::new(
-        "revolute",
-        0.0,
-        0.0,
-        HOUSING,
-        Joint::revolute(0.0, 0.0),
-    ))
-    .body(
-        BodySpec::new(
-            "body",
-            10.0,
-            1.0,
-            "revolute",
-            Joint::Prismatic {
-                offset: [0.0, 0.0],
-                axis: [0.0, 1.0],
-            },
-        )
-        .at(&[1.0]),
-    )
-    .body(BodySpec::shaft("inertia", 1.0))
-    .element(
-        WheelRoad::new(
-            "dryFrictionWheelJoint",
-            "body",
-            "inertia",
-            0.3,
-            Box::new(law),
-            100.0,
-        )
-        .with_rolling_direction([1.0, 0.0]),
-    )
-    .element(AppliedTorque::new(
-        "engineTorque",
-        "inertia",
-        Signal::constant(2.0),
-    ));
-    Ok(m.build()?)
+    Ok(model_files::model(MODEL_FILE)?)
 }
 
-/// Runs the example and writes `dry_friction_wheel.csv` with the reference's column names.
+/// Runs the model file (20 s; `--quick` 4 s) and writes `dry_friction_wheel.csv` with the
+/// reference's column names.
 pub fn run(args: &ExampleArgs) -> Result<Run, Box<dyn std::error::Error>> {
-    let end = if args.quick { 4.0 } else { 20.0 };
-    let mut run = simulate(model()?, &planar_mechanics_options(end, 20.0))?;
+    let mut run = model_files::simulate(MODEL_FILE, args.quick.then_some(4.0))?;
     // The prismatic coordinate and rate: projections on the arm's y axis (−sin φ, cos φ).
     let column = |name: &str| run.channel(name).ok_or(format!("no {name}"));
     let (phi, x, y) = (column("body.phi")?, column("body.x")?, column("body.y")?);
