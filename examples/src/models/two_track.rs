@@ -19,18 +19,17 @@
 //! rotational spring-damper between the carriers' knuckles (c = 1e6 N·m/rad, d = 1e3 N·m·s/rad),
 //! so the joint tree needs no closed loop; the pulse is a sum of steps.
 //! Reference signals: see [`SIGNALS`]; `revolute2.phi` is the chassis angle minus the left
-//! knuckle's (the reference's revolute turns from the carrier to the chassis).
+//! knuckle's (the reference's revolute turns from the carrier to the chassis). The model is
+//! `examples/models/two_track.json`.
 
-use planar_mech::{
-    simulate, AppliedTorque, BodySpec, Joint, Model, ModelBuilder, RotationalSpringDamper, Run,
-    Signal, HOUSING,
-};
-use vehicle::{Differential, DryFriction, WheelRoad};
+use planar_mech::{Model, Run, Signal};
 
 use crate::cli::ExampleArgs;
-use crate::reference::planar_mechanics_options;
+use crate::model_files;
 
-/// The reference file in `shared/reference`.
+/// The model file in `examples/models`.
+pub const MODEL_FILE: &str = "two_track.json";
+/// The reference file in the reference folder.
 pub const REFERENCE: &str = "planarmechanics-2.0.0-alpha/PlanarMechanics.VehicleComponents.Examples.TwoTrackWithDifferentialGear.csv";
 
 /// The reference signals, all written by [`run`].
@@ -53,11 +52,13 @@ pub const SIGNALS: [&str; 16] = [
     "revolute2.w",
 ];
 
-/// Initial steering angle of the reference, rad (revolute2.phi = −25°).
+/// Initial steering angle of the reference, rad (revolute2.phi = −25°): the knuckles' initial
+/// position in the model file.
 pub const INITIAL_STEER: f64 = 0.43633231299858;
 
 /// The steering pulse of the reference (Modelica `Pulse`: amplitude −2 N·m, width 30 % of a
-/// 2 s period, from 1 s) scaled by `gain`, as a sum of steps up to `end` s.
+/// 2 s period, from 1 s) scaled by `gain`, as a sum of steps up to `end` s: the model file's
+/// `torqueLeft`, `torqueRight` (gain −½) and `torqueChassis` (gain 1) to 10 s.
 pub fn pulse(gain: f64, end: f64) -> Signal {
     let mut terms = vec![];
     let mut start = 1.0;
@@ -77,118 +78,15 @@ pub fn pulse(gain: f64, end: f64) -> Signal {
     Signal::Sum { terms }
 }
 
-/// Builds the model (`end`: the last time the steering pulse is needed, s).
-pub fn model(end: f64) -> Result<Model, Box<dyn std::error::Error>> {
-    let law = DryFriction::new(1.0, 0.7, 0.1, 0.3)?;
-    let wheel = |name: &str, hub: &str, spin: &str, load: f64| {
-        WheelRoad::new(name, hub, spin, 0.25, Box::new(law), load)
-            .with_rolling_direction([0.0, 1.0])
-    };
-    let rigid = |x: f64, y: f64| Joint::Rigid {
-        offset: [x, y],
-        angle: 0.0,
-    };
-    let mut m = ModelBuilder::new();
-    m.body(BodySpec::new(
-        "body1",
-        300.0,
-        0.1,
-        HOUSING,
-        Joint::Planar { offset: [0.0, 0.0] },
-    ))
-    .body(BodySpec::new(
-        "hub_rl",
-        0.0,
-        0.0,
-        "body1",
-        rigid(-0.75, 0.0),
-    ))
-    .body(BodySpec::new("hub_rr", 0.0, 0.0, "body1", rigid(0.75, 0.0)))
-    .body(
-        BodySpec::new(
-            "knuckle_left",
-            0.0,
-            0.0,
-            "body1",
-            Joint::revolute(-0.75, 2.0),
-        )
-        .at(&[INITIAL_STEER]),
-    )
-    .body(BodySpec::new(
-        "body",
-        100.0,
-        1.0,
-        "knuckle_left",
-        rigid(0.0, -0.05),
-    ))
-    .body(
-        BodySpec::new(
-            "knuckle_right",
-            0.0,
-            0.0,
-            "body1",
-            Joint::revolute(0.75, 2.0),
-        )
-        .at(&[INITIAL_STEER]),
-    )
-    .body(BodySpec::new(
-        "body2",
-        100.0,
-        1.0,
-        "knuckle_right",
-        rigid(0.0, -0.05),
-    ));
-    for spin in ["inertia", "inertia1", "inertia2", "inertia3"] {
-        m.body(BodySpec::shaft(spin, 1.0));
-    }
-    m.body(BodySpec::shaft("ring", 1e-3))
-        .element(wheel("wheelJoint1", "body", "inertia", 1000.0))
-        .element(wheel("wheelJoint4", "body2", "inertia3", 1000.0))
-        .element(wheel("wheelJoint2", "hub_rl", "inertia1", 1500.0))
-        .element(wheel("wheelJoint3", "hub_rr", "inertia2", 1500.0))
-        .element(Differential::new(
-            "differentialGear",
-            "ring",
-            "inertia1",
-            "inertia2",
-            1e5,
-            20.0,
-        ))
-        .element(AppliedTorque::new(
-            "constantTorque1",
-            "ring",
-            Signal::constant(25.0),
-        ))
-        .element(RotationalSpringDamper::new(
-            "steeringCoupling",
-            "knuckle_left",
-            "knuckle_right",
-            1e6,
-            1e3,
-        ))
-        // The pulse τ acts on the joint flanges: −τ on the knuckles (half each), +τ on the chassis.
-        .element(AppliedTorque::new(
-            "torqueLeft",
-            "knuckle_left",
-            pulse(-0.5, end),
-        ))
-        .element(AppliedTorque::new(
-            "torqueRight",
-            "knuckle_right",
-            pulse(-0.5, end),
-        ))
-        .element(AppliedTorque::new(
-            "torqueChassis",
-            "body1",
-            pulse(1.0, end),
-        ));
-    Ok(m.build()?)
+/// Builds the model from its file (the steering pulse to 10 s).
+pub fn model() -> Result<Model, Box<dyn std::error::Error>> {
+    Ok(model_files::model(MODEL_FILE)?)
 }
 
-/// Runs the example and writes `two_track.csv` with the reference's column names.
+/// Runs the model file (10 s; `--quick` 2 s) and writes `two_track.csv` with the reference's
+/// column names.
 pub fn run(args: &ExampleArgs) -> Result<Run, Box<dyn std::error::Error>> {
-    let end = if args.quick { 2.0 } else { 10.0 };
-    let mut run = simulate(model(end)?, &planar_mechanics_options(end, 10.0))?;
+    let mut run = model_files::simulate(MODEL_FILE, args.quick.then_some(2.0))?;
     let column = |name: &str| {
         run.channel(name)
             .map(<[f64]>::to_vec)
@@ -209,4 +107,33 @@ pub fn run(args: &ExampleArgs) -> Result<Run, Box<dyn std::error::Error>> {
     let pairs = SIGNALS.map(|s| (ours(s), s));
     run.write_csv_channels(&args.out.join("two_track.csv"), &pairs)?;
     Ok(run)
+}
+
+#[cfg(test)]
+mod tests {
+    use gearsim::model::ElementSpec;
+
+    use super::*;
+
+    /// The file's steering torques are [`pulse`] to its end time and its knuckles start at
+    /// [`INITIAL_STEER`].
+    #[test]
+    fn the_model_file_holds_the_pulse_and_the_initial_steer() {
+        let file = model_files::load(MODEL_FILE).unwrap().model;
+        let end = file.simulation.end_time;
+        for (name, gain) in [
+            ("torqueLeft", -0.5),
+            ("torqueRight", -0.5),
+            ("torqueChassis", 1.0),
+        ] {
+            match file.elements.iter().find(|e| e.name() == name) {
+                Some(ElementSpec::AppliedTorque(t)) => assert_eq!(t.torque, pulse(gain, end)),
+                other => panic!("{name}: {other:?}"),
+            }
+        }
+        for knuckle in ["knuckle_left", "knuckle_right"] {
+            let body = file.bodies.iter().find(|b| b.name == knuckle).unwrap();
+            assert_eq!(body.initial_position, [INITIAL_STEER], "{knuckle}");
+        }
+    }
 }
