@@ -3,34 +3,27 @@
 //! A body of m = 1 kg and I = 0.1 kg·m² on a planar joint (x, y, φ free) falls from rest at
 //! the origin under gravity 9.81 m/s² along −y: y = −g t²/2 (−44.145 m at 3 s), v_y = −g t,
 //! x and φ stay 0. Reference signals: `body.r[1]`, `body.r[2]`, `body.v[1]`, `body.v[2]`,
-//! `body.phi`, `body.w`.
+//! `body.phi`, `body.w`. The model is `examples/models/free_body.json`.
 
-use planar_mech::{simulate, BodySpec, Joint, Model, ModelBuilder, Run, HOUSING};
+use planar_mech::{Model, Run};
 
 use crate::cli::ExampleArgs;
-use crate::reference::planar_mechanics_options;
+use crate::model_files;
 
-/// The reference file in `shared/reference`.
+/// The model file in `examples/models`.
+pub const MODEL_FILE: &str = "free_body.json";
+/// The reference file in the reference folder.
 pub const REFERENCE: &str = "planarmechanics-2.0.0-alpha/PlanarMechanics.Examples.FreeBody.csv";
 
-/// Builds the model.
+/// Builds the model from its file.
 pub fn model() -> Result<Model, Box<dyn std::error::Error>> {
-    let mut m = ModelBuilder::new();
-    m.gravity([0.0, -9.81]).body(BodySpec::new(
-        "body",
-        1.0,
-        0.1,
-        HOUSING,
-        Joint::Planar { offset: [0.0, 0.0] },
-    ));
-    Ok(m.build()?)
+    Ok(model_files::model(MODEL_FILE)?)
 }
 
-/// Runs the example (3 s, as the reference; `--quick` 0.5 s) and writes `free_body.csv` with
+/// Runs the model file (3 s, as the reference; `--quick` 0.5 s) and writes `free_body.csv` with
 /// the reference's column names.
 pub fn run(args: &ExampleArgs) -> Result<Run, Box<dyn std::error::Error>> {
-    let end = if args.quick { 0.5 } else { 3.0 };
-    let run = simulate(model()?, &planar_mechanics_options(end, 3.0))?;
+    let run = model_files::simulate(MODEL_FILE, args.quick.then_some(0.5))?;
     run.write_csv_channels(
         &args.out.join("free_body.csv"),
         &[

@@ -5,44 +5,26 @@
 //! −y; released horizontal at rest. The pivot inertia is I + m l² = 1.1 kg·m², so the start
 //! acceleration is −m g l / 1.1 = −8.918 rad/s² and the swing is a large-amplitude nonlinear
 //! pendulum. Reference signals: `body.phi` (the body's angle) and `revolute.w` (the joint
-//! rate).
+//! rate). The model is `examples/models/pendulum.json`.
 
-use planar_mech::{simulate, BodySpec, Joint, Model, ModelBuilder, Run, HOUSING};
+use planar_mech::{Model, Run};
 
 use crate::cli::ExampleArgs;
-use crate::reference::planar_mechanics_options;
+use crate::model_files;
 
-/// The reference file in `shared/reference`.
+/// The model file in `examples/models`.
+pub const MODEL_FILE: &str = "pendulum.json";
+/// The reference file in the reference folder.
 pub const REFERENCE: &str = "planarmechanics-2.0.0-alpha/PlanarMechanics.Examples.Pendulum.csv";
 
-/// Builds the model: `revolute` (the rod, massless) on the housing, `body` at its end.
+/// Builds the model from its file.
 pub fn model() -> Result<Model, Box<dyn std::error::Error>> {
-    let mut m = ModelBuilder::new();
-    m.gravity([0.0, -9.81])
-        .body(BodySpec::new(
-            "revolute",
-            0.0,
-            0.0,
-            HOUSING,
-            Joint::revolute(0.0, 0.0),
-        ))
-        .body(BodySpec::new(
-            "body",
-            1.0,
-            0.1,
-            "revolute",
-            Joint::Rigid {
-                offset: [1.0, 0.0],
-                angle: 0.0,
-            },
-        ));
-    Ok(m.build()?)
+    Ok(model_files::model(MODEL_FILE)?)
 }
 
-/// Runs the example (3 s, as the reference; `--quick` 0.5 s) and writes `pendulum.csv`.
+/// Runs the model file (3 s, as the reference; `--quick` 0.5 s) and writes `pendulum.csv`.
 pub fn run(args: &ExampleArgs) -> Result<Run, Box<dyn std::error::Error>> {
-    let end = if args.quick { 0.5 } else { 3.0 };
-    let run = simulate(model()?, &planar_mechanics_options(end, 3.0))?;
+    let run = model_files::simulate(MODEL_FILE, args.quick.then_some(0.5))?;
     run.write_csv_channels(
         &args.out.join("pendulum.csv"),
         &[

@@ -5,47 +5,28 @@
 //! unstretched at zero length) ties it to the fixed point (−1, 0); gravity 9.81 m/s² along
 //! −y. It swings in and settles where the spring carries its weight, (−1, −m g / c) =
 //! (−1, −0.981) m. Reference signals: `body.r[1]`, `body.r[2]`, `body.v[1]`, `body.v[2]`.
+//! The model is `examples/models/spring_damper.json`.
 
-use planar_mech::{
-    simulate, BodySpec, Joint, Model, ModelBuilder, PlanarSpringDamper, Run, HOUSING,
-};
+use planar_mech::{Model, Run};
 
 use crate::cli::ExampleArgs;
-use crate::reference::planar_mechanics_options;
+use crate::model_files;
 
-/// The reference file in `shared/reference`.
+/// The model file in `examples/models`.
+pub const MODEL_FILE: &str = "spring_damper.json";
+/// The reference file in the reference folder.
 pub const REFERENCE: &str =
     "planarmechanics-2.0.0-alpha/PlanarMechanics.Examples.SpringDamperDemo.csv";
 
-/// Builds the model.
+/// Builds the model from its file.
 pub fn model() -> Result<Model, Box<dyn std::error::Error>> {
-    let mut m = ModelBuilder::new();
-    m.gravity([0.0, -9.81])
-        .body(
-            BodySpec::new(
-                "body",
-                0.5,
-                0.1,
-                HOUSING,
-                Joint::Planar { offset: [0.0, 0.0] },
-            )
-            .at(&[1.0, 1.0, 0.0]),
-        )
-        .element(PlanarSpringDamper::new(
-            "springDamper",
-            (HOUSING, [-1.0, 0.0]),
-            ("body", [0.0, 0.0]),
-            [5.0, 5.0, 0.0],
-            [1.0, 1.0, 0.0],
-        ));
-    Ok(m.build()?)
+    Ok(model_files::model(MODEL_FILE)?)
 }
 
-/// Runs the example (5 s, as the reference; `--quick` 1 s) and writes `spring_damper.csv`
+/// Runs the model file (5 s, as the reference; `--quick` 1 s) and writes `spring_damper.csv`
 /// with the reference's column names.
 pub fn run(args: &ExampleArgs) -> Result<Run, Box<dyn std::error::Error>> {
-    let end = if args.quick { 1.0 } else { 5.0 };
-    let run = simulate(model()?, &planar_mechanics_options(end, 5.0))?;
+    let run = model_files::simulate(MODEL_FILE, args.quick.then_some(1.0))?;
     run.write_csv_channels(
         &args.out.join("spring_damper.csv"),
         &[
