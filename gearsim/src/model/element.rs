@@ -199,7 +199,7 @@ pub struct WheelRoadSpec {
     pub radius: f64,
     /// Tyre law, `{"law": NAME, ...}` (`gearsim laws` lists them).
     pub tyre: Box<dyn TyreLaw>,
-    /// Normal load F_N, N (a signal; a constant number is a constant signal).
+    /// Normal load F_N, N (a signal, e.g. `{"signal": "constant", "value": 1500.0}`).
     pub normal_load: Signal,
     /// Rolling direction in the hub frame (default `[1, 0]`).
     #[serde(default = "x_axis")]
@@ -419,10 +419,7 @@ impl ElementSpec {
         };
         use ElementSpec as E;
         Ok(match self {
-            E::GearMesh(m) => Box::new(
-                m.element()
-                    .map_err(|e| mesh_error(FieldPath::root(), e))?,
-            ),
+            E::GearMesh(m) => Box::new(m.element().map_err(|e| mesh_error(FieldPath::root(), e))?),
             E::GearSet(s) => Box::new(
                 s.element()
                     .map_err(|(i, e)| mesh_error(FieldPath::root().key("meshes").index(i), e))?,
