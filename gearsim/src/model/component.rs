@@ -9,7 +9,7 @@
 
 use std::fmt;
 
-use planar_mech::ModelBuilder;
+use planar_mech::{ModelBuilder, ModelError};
 use serde::de::value::MapAccessDeserializer;
 use serde::de::{MapAccess, Visitor};
 use serde::{Deserialize, Deserializer, Serialize};
@@ -167,6 +167,11 @@ fn tvd_error(at: &FieldPath, config: &FieldPath, e: TvdError) -> ElementError {
             let kind = field.split('.').next().unwrap_or("forcing");
             config.key(kind).key(name)
         }
+        TvdError::Model(ModelError::InvalidParameter { field, .. })
+            if field.starts_with("vehicle.") =>
+        {
+            vehicle_field("vehicle", field)
+        }
         _ => FieldPath::root(),
     };
     ElementError {
@@ -179,14 +184,25 @@ fn dotted(at: &FieldPath, field: &str) -> FieldPath {
     field.split('.').fold(at.clone(), |p, k| p.key(k))
 }
 
-fn vehicle_error(at: &FieldPath, e: VehicleError) -> ElementError {
+/// A vehicle error as an element error: `vehicle.…` parameters under `parameters` (the key
+/// the component keeps them in), `maneuver.…` fields under `maneuver`.
+fn vehicle_error(parameters: &str, e: VehicleError) -> ElementError {
     let field = match &e {
-        VehicleError::InvalidParameter { field, .. } => dotted(at, field),
-        _ => at.clone(),
+        VehicleError::InvalidParameter { field, .. } => vehicle_field(parameters, field),
+        _ => FieldPath::root(),
     };
     ElementError {
         field,
         message: e.to_string(),
+    }
+}
+
+fn vehicle_field(parameters: &str, field: &str) -> FieldPath {
+    let root = FieldPath::root();
+    match field.split_once('.') {
+        Some(("vehicle", rest)) => dotted(&root.key(parameters), rest),
+        Some(("maneuver", rest)) => dotted(&root.key("maneuver"), rest),
+        _ => root,
     }
 }
 
@@ -217,15 +233,13 @@ impl ComponentSpec {
             }
             ComponentSpec::Vehicle(s) => Vehicle::new(s.parameters.clone(), s.maneuver.clone())
                 .add_to(m)
-                .map_err(|e| vehicle_error(&root.key("parameters"), e))?,
+                .map_err(|e| vehicle_error("parameters", e))?,
             ComponentSpec::TvdCar(s) => {
                 let drive = drive_parameters(&s.drive)?;
-                s.run
-                    .add_to(m, &drive, &s.vehicle)
-                    .map_err(|e| {
-                        let config = root.key("run").key("configuration");
-                        tvd_error(&root.key("drive"), &config, e)
-                    })?;
+                s.run.add_to(m, &drive, &s.vehicle).map_err(|e| {
+                    let config = root.key("run").key("configuration");
+                    tvd_error(&root.key("drive"), &config, e)
+                })?;
             }
         }
         Ok(())
