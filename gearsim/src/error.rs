@@ -103,9 +103,9 @@ impl GearsimError {
             | GearsimError::Result(_)
             | GearsimError::UnknownLaw { .. }
             | GearsimError::AmbiguousLaw { .. } => EXIT_INPUT,
-            GearsimError::Simulation(_) | GearsimError::Catalogue(_) | GearsimError::Write { .. } => {
-                EXIT_RUN
-            }
+            GearsimError::Simulation(_)
+            | GearsimError::Catalogue(_)
+            | GearsimError::Write { .. } => EXIT_RUN,
         }
     }
 }

@@ -96,7 +96,11 @@ impl Run {
     /// Writes the MAT v4 file of [`write_mat`](Run::write_mat) followed by one text matrix
     /// per `(name, text)` (a single column holding the text, e.g. a JSON provenance record;
     /// readers of the trajectory layout ignore matrices they do not know).
-    pub fn write_mat_with_text<W: Write>(&self, mut w: W, texts: &[(&str, &str)]) -> io::Result<()> {
+    pub fn write_mat_with_text<W: Write>(
+        &self,
+        mut w: W,
+        texts: &[(&str, &str)],
+    ) -> io::Result<()> {
         let rows = self.time.len();
         if self.columns.len() != self.channels.len() {
             return Err(invalid(format!(

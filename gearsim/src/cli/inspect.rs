@@ -52,7 +52,10 @@ pub fn plot(
     out: &Path,
 ) -> Result<String, GearsimError> {
     let r = read_result(result)?;
-    let (from, to) = (from.unwrap_or(f64::NEG_INFINITY), to.unwrap_or(f64::INFINITY));
+    let (from, to) = (
+        from.unwrap_or(f64::NEG_INFINITY),
+        to.unwrap_or(f64::INFINITY),
+    );
     let mut units: Vec<String> = vec![];
     let mut panels: Vec<Panel> = vec![];
     for name in channels {
@@ -78,7 +81,9 @@ pub fn plot(
             }
             None => {
                 units.push(unit.clone());
-                panels.push(Panel::new(Axis::new("time", "s"), Axis::new("", &unit)).with_series(series));
+                panels.push(
+                    Panel::new(Axis::new("time", "s"), Axis::new("", &unit)).with_series(series),
+                );
             }
         }
     }
@@ -91,7 +96,10 @@ pub fn plot(
         .map(|n| n.to_string_lossy().into_owned())
         .unwrap_or_default();
     let figure = panels.fold(Figure::new(&title, first), Figure::with_panel);
-    let dir = out.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+    let dir = out
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
     let stem = out
         .file_stem()
         .map(|s| s.to_string_lossy().into_owned())

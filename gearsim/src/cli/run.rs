@@ -36,12 +36,11 @@ pub fn run(model: &Path, out: &Path, format: Format) -> Result<String, GearsimEr
     };
     let wall = started.elapsed().as_secs_f64();
     let provenance = Provenance::of(&loaded.source.name, resolved, &run, wall);
-    let path = write(&run, &provenance, out, &stem, format).map_err(|source| {
-        GearsimError::Write {
+    let path =
+        write(&run, &provenance, out, &stem, format).map_err(|source| GearsimError::Write {
             file: target.clone(),
             source,
-        }
-    })?;
+        })?;
     let end = loaded.model.simulation.end_time;
     let mut report = String::new();
     let _ = writeln!(
@@ -77,6 +76,11 @@ pub fn check(model: &Path) -> Result<String, GearsimError> {
         .into_iter()
         .map(|(n, u)| format!("{n} [{u}]"))
         .collect();
-    let _ = writeln!(report, "channels ({}): {}", channels.len(), channels.join(", "));
+    let _ = writeln!(
+        report,
+        "channels ({}): {}",
+        channels.len(),
+        channels.join(", ")
+    );
     Ok(report)
 }

@@ -22,10 +22,16 @@ pub fn names(m: &ModelFile, builder: &ModelBuilder) -> Result<(), NameError> {
     for (j, b) in m.bodies.iter().enumerate() {
         let at = bodies.index(j).key("name");
         if b.name == HOUSING {
-            return Err((at, format!("`{HOUSING}` is the reserved name of the fixed frame")));
+            return Err((
+                at,
+                format!("`{HOUSING}` is the reserved name of the fixed frame"),
+            ));
         }
         if component_bodies.contains(b.name.as_str()) {
-            return Err((at, format!("duplicate body name `{}`: a component has it", b.name)));
+            return Err((
+                at,
+                format!("duplicate body name `{}`: a component has it", b.name),
+            ));
         }
         if let Some(&k) = declared.get(b.name.as_str()) {
             let first = &m.bodies[k];
@@ -38,7 +44,10 @@ pub fn names(m: &ModelFile, builder: &ModelBuilder) -> Result<(), NameError> {
                     ),
                 )
             } else {
-                (at, format!("duplicate body name `{}` (also bodies[{k}])", b.name))
+                (
+                    at,
+                    format!("duplicate body name `{}` (also bodies[{k}])", b.name),
+                )
             });
         }
         declared.insert(&b.name, j);
@@ -61,10 +70,16 @@ pub fn names(m: &ModelFile, builder: &ModelBuilder) -> Result<(), NameError> {
         let at = elements.index(i).key("name");
         let name = e.name();
         if let Some(k) = element_names.get(name) {
-            return Err((at, format!("duplicate element name `{name}` (also elements[{k}])")));
+            return Err((
+                at,
+                format!("duplicate element name `{name}` (also elements[{k}])"),
+            ));
         }
         if component_elements.contains(name) {
-            return Err((at, format!("duplicate element name `{name}`: a component has it")));
+            return Err((
+                at,
+                format!("duplicate element name `{name}`: a component has it"),
+            ));
         }
         if known(name) {
             return Err((at, format!("element name `{name}` is a body's name")));

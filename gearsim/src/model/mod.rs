@@ -107,7 +107,10 @@ impl LoadedModel {
         let mut model = self.model.clone();
         for (i, c) in model.components.iter_mut().enumerate() {
             c.resolve().map_err(|e| {
-                self.error(&FieldPath::root().key("components").index(i).join(&e.field), e.message)
+                self.error(
+                    &FieldPath::root().key("components").index(i).join(&e.field),
+                    e.message,
+                )
             })?;
         }
         model.simulation = SimulationSpec::from_options(&model.simulation.resolve());
@@ -121,7 +124,10 @@ impl LoadedModel {
         builder.gravity(m.gravity);
         for (i, c) in m.components.iter().enumerate() {
             c.add_to(&mut builder).map_err(|e| {
-                self.error(&FieldPath::root().key("components").index(i).join(&e.field), e.message)
+                self.error(
+                    &FieldPath::root().key("components").index(i).join(&e.field),
+                    e.message,
+                )
             })?;
         }
         check::names(m, &builder).map_err(|(path, message)| self.error(&path, message))?;
@@ -130,7 +136,10 @@ impl LoadedModel {
         }
         for (i, e) in m.elements.iter().enumerate() {
             let element = e.build().map_err(|err| {
-                self.error(&FieldPath::root().key("elements").index(i).join(&err.field), err.message)
+                self.error(
+                    &FieldPath::root().key("elements").index(i).join(&err.field),
+                    err.message,
+                )
             })?;
             builder.boxed_element(element);
         }

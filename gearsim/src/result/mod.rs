@@ -55,7 +55,9 @@ pub fn write(
     match format {
         Format::Csv => {
             atomic(&path, |tmp| run.write_csv(tmp))?;
-            atomic(&sidecar(&path), |tmp| std::fs::write(tmp, record.as_bytes()))?;
+            atomic(&sidecar(&path), |tmp| {
+                std::fs::write(tmp, record.as_bytes())
+            })?;
         }
         Format::Mat => atomic(&path, |tmp| {
             let mut w = std::io::BufWriter::new(std::fs::File::create(tmp)?);

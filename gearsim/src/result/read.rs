@@ -80,8 +80,12 @@ pub fn read_result(path: &Path) -> Result<ResultFile, GearsimError> {
     for (row, line) in lines.enumerate().filter(|(_, l)| !l.trim().is_empty()) {
         let mut cells = line.split(',');
         let number = |cell: Option<&str>| -> Result<f64, GearsimError> {
-            cell.and_then(|c| c.trim().parse().ok())
-                .ok_or_else(|| bad(format!("line {}: not a number or a missing column", row + 2)))
+            cell.and_then(|c| c.trim().parse().ok()).ok_or_else(|| {
+                bad(format!(
+                    "line {}: not a number or a missing column",
+                    row + 2
+                ))
+            })
         };
         time.push(number(cells.next())?);
         for (_, _, values) in channels.iter_mut() {

@@ -114,7 +114,12 @@ impl Source {
         self.error_at_offset(offset, path.clone(), message.into())
     }
 
-    fn error_at_offset(&self, offset: Option<usize>, path: FieldPath, message: String) -> FileError {
+    fn error_at_offset(
+        &self,
+        offset: Option<usize>,
+        path: FieldPath,
+        message: String,
+    ) -> FileError {
         let (line, column) = offset.map_or((1, 1), |o| line_column(&self.text, o));
         FileError {
             file: self.name.clone(),
