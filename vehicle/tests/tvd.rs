@@ -2,14 +2,13 @@
 //! fixed-efficiency power path, and bad parameters.
 
 use approx::assert_relative_eq;
-use gear_core::{ForcingError, FrictionLaw, StiffnessLaw};
+use gear_core::{FrictionLaw, StiffnessLaw};
 use gear_elasticity::Linear;
 use gear_friction::{FixedEfficiency, NoFriction};
 use planar_mech::{
     simulate, BodySpec, ModelBuilder, Motion, Motor, RotationalSpringDamper, Run, Signal,
     SimulationOptions, HOUSING,
 };
-use std::collections::BTreeMap;
 use vehicle::tvd::{add_tvd, ideal, MeshConfiguration, TvdError, TvdParameters};
 
 fn config(friction: Box<dyn FrictionLaw>) -> MeshConfiguration {
