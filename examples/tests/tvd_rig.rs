@@ -56,3 +56,50 @@ fn configurations_run_and_the_din3990_differential_sticks() {
         );
     }
 }
+
+/// The rig's model files hold the Table 1 configurations of `vehicle/data/` and the motor
+/// torques of the paper's maneuver, exactly.
+#[test]
+fn the_model_files_hold_table_1_and_the_paper_maneuver() {
+    use gearsim::model::{ComponentSpec, ElementSpec};
+    use vehicle::tvd::{paper_maneuver, table1};
+    for ((stem, config), (file_stem, file)) in
+        table1().unwrap().into_iter().zip(tvd_rig::CONFIGURATIONS)
+    {
+        assert_eq!(stem, file_stem);
+        let loaded = tvd_rig::load(file, None).unwrap();
+        let m = &loaded.model;
+        assert_eq!(m.simulation.end_time, 10.0, "{file}");
+        let [ComponentSpec::Tvd(tvd)] = &m.components[..] else {
+            panic!("{file}: one tvd component expected");
+        };
+        assert_eq!(
+            serde_json::to_value(&tvd.configuration).unwrap(),
+            serde_json::to_value(&config).unwrap(),
+            "{file}"
+        );
+        assert_eq!(
+            tvd_rig::configuration_name(&loaded),
+            Some(config.name.as_str())
+        );
+        let motor = |name: &str| {
+            m.elements
+                .iter()
+                .find_map(|e| match e {
+                    ElementSpec::Motor(s) if s.name == name => Some(s.reference.clone()),
+                    _ => None,
+                })
+                .unwrap()
+        };
+        assert_eq!(
+            motor("main_motor"),
+            paper_maneuver::main_motor_torque(),
+            "{file}"
+        );
+        assert_eq!(
+            motor("diff_motor"),
+            paper_maneuver::diff_motor_torque(),
+            "{file}"
+        );
+    }
+}

@@ -2,119 +2,97 @@
 //! lag, 1 ms) as torque sources, the two outputs through the nominal driveshafts on wheel
 //! inertias (45 kg·m² each: a 1000 kg car on 0.3 m wheels, shared by two wheels) with a
 //! viscous road load (2 N·m·s/rad); the paper's maneuver (motor torques of its Fig. 10), one
-//! run per Table 1 configuration (`vehicle/data/*.json`).
+//! run per Table 1 configuration, each from its model file `examples/models/tvd_rig_<stem>.json`
+//! (the `tvd` component and the rig's bodies and elements).
 //!
 //! Writes `tvd_rig.csv` for *DIN 3990 eta with backlash* and `tvd_rig_fixed_eta.csv`,
 //! `tvd_rig_fixed_eta_backlash.csv` for the others: `main_motor.w`, `diff_motor.w`,
 //! `wheel_left.w`, `wheel_right.w` (rad/s), `wheel_left.tau`, `wheel_right.tau` (N·m, the
 //! driveshaft torques on the wheels), and the friction mode of every contact.
 
-use planar_mech::{
-    simulate, BodySpec, Model, ModelBuilder, Motor, RotationalSpringDamper, Run, SimulationOptions,
-    HOUSING,
-};
-use vehicle::tvd::{add_tvd, paper_maneuver, table1, MeshConfiguration, TvdParameters};
-use vehicle::Driveshaft;
+use gearsim::model::{ComponentSpec, LoadedModel};
+use planar_mech::{Model, Run};
 
 use crate::cli::ExampleArgs;
+use crate::model_files;
 
-/// Equivalent inertia of each wheel, kg·m².
-pub const WHEEL_INERTIA: f64 = 45.0;
-/// Viscous road load per wheel, N·m·s/rad.
-pub const ROAD_DAMPING: f64 = 2.0;
+/// The Table 1 configurations as (stem, model file in `examples/models`), in the paper's order.
+pub const CONFIGURATIONS: [(&str, &str); 3] = [
+    ("fixed_eta", "tvd_rig_fixed_eta.json"),
+    ("fixed_eta_backlash", "tvd_rig_fixed_eta_backlash.json"),
+    ("din3990_backlash", "tvd_rig_din3990_backlash.json"),
+];
 
-/// The rig with configuration `config`.
-pub fn model(config: &MeshConfiguration) -> Result<Model, Box<dyn std::error::Error>> {
-    let parameters = TvdParameters::shipped()?;
-    let mut m = ModelBuilder::new();
-    let ports = add_tvd(&mut m, &parameters, config, "tvd")?;
-    let shaft = Driveshaft::NOMINAL;
-    m.body(BodySpec::shaft("wheel_left", WHEEL_INERTIA))
-        .body(BodySpec::shaft("wheel_right", WHEEL_INERTIA))
-        .element(RotationalSpringDamper::new(
-            "driveshaft_left",
-            &ports.left_output,
-            "wheel_left",
-            shaft.stiffness,
-            shaft.damping,
-        ))
-        .element(RotationalSpringDamper::new(
-            "driveshaft_right",
-            &ports.right_output,
-            "wheel_right",
-            shaft.stiffness,
-            shaft.damping,
-        ))
-        .element(RotationalSpringDamper::new(
-            "road_left",
-            HOUSING,
-            "wheel_left",
-            0.0,
-            ROAD_DAMPING,
-        ))
-        .element(RotationalSpringDamper::new(
-            "road_right",
-            HOUSING,
-            "wheel_right",
-            0.0,
-            ROAD_DAMPING,
-        ))
-        .element(Motor::new(
-            "main_motor",
-            &ports.main_motor_shaft,
-            HOUSING,
-            paper_maneuver::main_motor_torque(),
-            1e-3,
-        ))
-        .element(Motor::new(
-            "diff_motor",
-            &ports.diff_motor_shaft,
-            HOUSING,
-            paper_maneuver::diff_motor_torque(),
-            1e-3,
-        ));
-    Ok(m.build()?)
+/// Simulated time with `--quick`, s (the model files run the whole 10 s maneuver).
+pub const QUICK_END_TIME: f64 = 0.1;
+
+/// The model file of configuration `stem` (`fixed_eta`, `fixed_eta_backlash`,
+/// `din3990_backlash`).
+pub fn model_file(stem: &str) -> Result<&'static str, Box<dyn std::error::Error>> {
+    CONFIGURATIONS
+        .iter()
+        .find(|(s, _)| *s == stem)
+        .map(|(_, file)| *file)
+        .ok_or_else(|| format!("no rig configuration `{stem}`").into())
 }
 
-/// Runs configuration `config` for `end` seconds and writes its CSV as `file`.
-pub fn run_configuration(
-    config: &MeshConfiguration,
-    end: f64,
+/// The rig with configuration `stem`, built from its model file.
+pub fn model(stem: &str) -> Result<Model, Box<dyn std::error::Error>> {
+    Ok(model_files::model(model_file(stem)?)?)
+}
+
+/// The model file `file`, shortened to `end` seconds if given.
+pub fn load(file: &str, end: Option<f64>) -> Result<LoadedModel, Box<dyn std::error::Error>> {
+    let mut loaded = model_files::load(file)?;
+    if let Some(end) = end {
+        loaded.model.simulation.end_time = end;
+    }
+    Ok(loaded)
+}
+
+/// The name of the mesh configuration of a rig model file (its `tvd` component's).
+pub fn configuration_name(loaded: &LoadedModel) -> Option<&str> {
+    loaded.model.components.iter().find_map(|c| match c {
+        ComponentSpec::Tvd(tvd) => Some(tvd.configuration.name.as_str()),
+        _ => None,
+    })
+}
+
+/// Runs a rig model file, derives the wheel torques and writes the rig's CSV as `csv`.
+pub fn run_model(
+    loaded: &LoadedModel,
     args: &ExampleArgs,
-    file: &str,
+    csv: &str,
 ) -> Result<Run, Box<dyn std::error::Error>> {
-    let options = SimulationOptions {
-        rtol: 1e-6,
-        atol: 1e-9,
-        ..SimulationOptions::new(end, 1e-3)
-    };
-    let mut run = simulate(model(config)?, &options)?;
+    let mut run = loaded.run()?;
     add_wheel_torques(&mut run)?;
     let columns = output_channels(&run);
     let pairs: Vec<(&str, &str)> = columns.iter().map(|c| (c.as_str(), c.as_str())).collect();
-    run.write_csv_channels(&args.out.join(file), &pairs)?;
+    run.write_csv_channels(&args.out.join(csv), &pairs)?;
     Ok(run)
 }
 
 /// Runs all three configurations through the whole maneuver (10 s, `--quick`: 0.1 s), one
 /// thread each, and returns the DIN 3990 run.
 pub fn run(args: &ExampleArgs) -> Result<Run, Box<dyn std::error::Error>> {
-    let end = if args.quick { 0.1 } else { 10.0 };
-    let configurations = table1()?;
-    let results: Vec<Result<(String, Run, f64), String>> = std::thread::scope(|s| {
-        let handles: Vec<_> = configurations
+    let end = args.quick.then_some(QUICK_END_TIME);
+    let results: Vec<Result<(String, String, Run, f64, f64), String>> = std::thread::scope(|s| {
+        let handles: Vec<_> = CONFIGURATIONS
             .iter()
-            .map(|(stem, config)| {
+            .map(|&(stem, file)| {
                 s.spawn(move || {
-                    let file = if *stem == "din3990_backlash" {
+                    let csv = if stem == "din3990_backlash" {
                         "tvd_rig.csv".to_string()
                     } else {
                         format!("tvd_rig_{stem}.csv")
                     };
+                    let loaded = load(file, end).map_err(|e| e.to_string())?;
+                    let name = configuration_name(&loaded).unwrap_or(stem).to_string();
                     let started = std::time::Instant::now();
-                    let run = run_configuration(config, end, args, &file)
-                        .map_err(|e| format!("{}: {e}", config.name))?;
-                    Ok((stem.to_string(), run, started.elapsed().as_secs_f64()))
+                    let run = run_model(&loaded, args, &csv).map_err(|e| format!("{name}: {e}"))?;
+                    let wall = started.elapsed().as_secs_f64();
+                    let end = loaded.model.simulation.end_time;
+                    Ok((stem.to_string(), name, run, end, wall))
                 })
             })
             .collect();
@@ -124,11 +102,10 @@ pub fn run(args: &ExampleArgs) -> Result<Run, Box<dyn std::error::Error>> {
             .collect()
     });
     let mut din = None;
-    for ((_, config), result) in configurations.iter().zip(results) {
-        let (stem, run, wall) = result?;
+    for result in results {
+        let (stem, name, run, end, wall) = result?;
         println!(
-            "  {}: {end} s in {wall:.2} s wall (real-time factor {:.3}); {}",
-            config.name,
+            "  {name}: {end} s in {wall:.2} s wall (real-time factor {:.3}); {}",
             wall / end,
             run.statistics
         );
