@@ -23,6 +23,29 @@ pub fn reference_dir() -> Option<PathBuf> {
     dir.is_dir().then_some(dir)
 }
 
+/// Why a reference test is ignored (the folder was not found when the tests were built).
+pub const NO_REFERENCE: &str =
+    "reference folder not found: set GEAR_REFERENCE_DIR or place the published references at ../shared/reference";
+
+/// Compares every signal of `signals` in our CSV `out/file` with the reference file
+/// `reference` (a path in the reference folder) by the 2e-3 tube, and panics listing every
+/// signal outside it — or when the reference folder is missing (the tests that call this are
+/// ignored then, unless `GEAR_REQUIRE_REFERENCE=1` makes a missing folder a failure).
+pub fn assert_in_tube(out: &Path, file: &str, reference: &str, signals: &[&str]) {
+    let dir = reference_dir().unwrap_or_else(|| panic!("{NO_REFERENCE}"));
+    let reference = Trajectories::read(&dir.join(reference)).unwrap();
+    let ours = Trajectories::read(&out.join(file)).unwrap();
+    let mut failed = vec![];
+    for signal in signals {
+        let r = tube_compare(&reference, &ours, signal, signal, 2e-3).unwrap();
+        println!("{r:?}");
+        if r.outside > 0 {
+            failed.push(r);
+        }
+    }
+    assert!(failed.is_empty(), "outside the tube: {failed:?}");
+}
+
 /// A CSV of signals: the first column is time; names have any ` [unit]` suffix removed.
 #[derive(Debug, Clone)]
 pub struct Trajectories {
@@ -119,7 +142,7 @@ fn range_on(t: &[f64], y: &[f64], a: f64, b: f64) -> (f64, f64) {
 }
 
 /// MSL CSV-compare style tube: every reference sample (t, y) must be reached by our signal
-/// within ±tol·(t_end − t_0) in time and ±tol·range(y) in value (as `shared/tools/refcompare.py`).
+/// within ±tol·(t_end − t_0) in time and ±tol·range(y) in value (as MSL's csv-compare).
 pub fn tube_compare(
     reference: &Trajectories,
     ours: &Trajectories,

@@ -6,7 +6,7 @@ use examples::models::{
     backlash, bearing_friction, epicyclic, free_body, lossy_gear, pendulum, spring_damper,
     spur_gear,
 };
-use examples::reference::{reference_dir, tube_compare, Trajectories};
+use examples::reference::{assert_in_tube, Trajectories};
 
 fn args(name: &str, quick: bool) -> ExampleArgs {
     ExampleArgs {
@@ -15,21 +15,10 @@ fn args(name: &str, quick: bool) -> ExampleArgs {
     }
 }
 
-/// Compares `file` written into `out` with the reference `reference` for `signals`.
-fn assert_in_tube(out: &std::path::Path, file: &str, reference: &str, signals: &[&str]) {
-    let Some(dir) = reference_dir() else {
-        eprintln!("SKIPPED: reference folder not found (set GEAR_REFERENCE_DIR or place shared/ beside the workspace)");
-        return;
-    };
-    let reference = Trajectories::read(&dir.join(reference)).unwrap();
-    let ours = Trajectories::read(&out.join(file)).unwrap();
-    for signal in signals {
-        let r = tube_compare(&reference, &ours, signal, signal, 2e-3).unwrap();
-        println!("{r:?}");
-        assert_eq!(r.outside, 0, "{r:?}");
-    }
-}
-
+#[cfg_attr(
+    not(gear_reference),
+    ignore = "reference folder not found (GEAR_REFERENCE_DIR)"
+)]
 #[test]
 fn spur_gear_stays_in_the_reference_tube() {
     let a = args("spur", false);
@@ -42,15 +31,26 @@ fn spur_gear_stays_in_the_reference_tube() {
     );
 }
 
-/// A free body falls as y = −g t²/2 (−44.145 m at 3 s) and stays in the PlanarMechanics tube.
+/// A free body falls as y = −g t²/2 (−44.145 m at 3 s).
 #[test]
-fn free_body_falls_as_the_analytic_solution_and_the_reference() {
+fn free_body_falls_as_the_analytic_solution() {
     let a = args("free_body", false);
     let run = free_body::run(&a).unwrap();
     assert_eq!(run.time.last(), Some(&3.0));
     assert_relative_eq!(run.last("body.y").unwrap(), -44.145, max_relative = 1e-9);
     assert_relative_eq!(run.last("body.vy").unwrap(), -29.43, max_relative = 1e-9);
     assert_eq!(run.last("body.x"), Some(0.0));
+}
+
+/// The free body stays in the PlanarMechanics tube.
+#[cfg_attr(
+    not(gear_reference),
+    ignore = "reference folder not found (GEAR_REFERENCE_DIR)"
+)]
+#[test]
+fn free_body_stays_in_the_reference_tube() {
+    let a = args("free_body_tube", false);
+    free_body::run(&a).unwrap();
     assert_in_tube(
         &a.out,
         "free_body.csv",
@@ -60,9 +60,9 @@ fn free_body_falls_as_the_analytic_solution_and_the_reference() {
 }
 
 /// The pendulum conserves energy, ½ I_p ω² + m g l sin φ = 0 (I_p = 1.1 kg·m², released
-/// horizontal at rest), starts with φ̈ = −m g l / I_p, and stays in the PlanarMechanics tube.
+/// horizontal at rest), and starts with φ̈ = −m g l / I_p.
 #[test]
-fn pendulum_conserves_energy_and_stays_in_the_reference_tube() {
+fn pendulum_conserves_energy() {
     let a = args("pendulum", false);
     let run = pendulum::run(&a).unwrap();
     let (phi, w) = (
@@ -78,6 +78,17 @@ fn pendulum_conserves_energy_and_stays_in_the_reference_tube() {
     assert!(worst < 1e-5, "energy drift {worst} J");
     let dt = run.time[1];
     assert_relative_eq!(w[1] / dt, -9.81 / 1.1, max_relative = 1e-4);
+}
+
+/// The pendulum stays in the PlanarMechanics tube.
+#[cfg_attr(
+    not(gear_reference),
+    ignore = "reference folder not found (GEAR_REFERENCE_DIR)"
+)]
+#[test]
+fn pendulum_stays_in_the_reference_tube() {
+    let a = args("pendulum_tube", false);
+    pendulum::run(&a).unwrap();
     assert_in_tube(
         &a.out,
         "pendulum.csv",
@@ -87,6 +98,10 @@ fn pendulum_conserves_energy_and_stays_in_the_reference_tube() {
 }
 
 /// The body on the planar spring-damper stays in the PlanarMechanics tube.
+#[cfg_attr(
+    not(gear_reference),
+    ignore = "reference folder not found (GEAR_REFERENCE_DIR)"
+)]
 #[test]
 fn spring_damper_demo_stays_in_the_reference_tube() {
     let a = args("spring_damper", false);
@@ -99,6 +114,10 @@ fn spring_damper_demo_stays_in_the_reference_tube() {
     );
 }
 
+#[cfg_attr(
+    not(gear_reference),
+    ignore = "reference folder not found (GEAR_REFERENCE_DIR)"
+)]
 #[test]
 fn lossy_gear_demos_stay_in_the_reference_tubes() {
     let signals = ["Inertia2.phi", "Inertia2.w", "gear.mode"];
@@ -164,6 +183,10 @@ fn epicyclic_steady_state_obeys_willis_and_lossless_torques() {
     }
 }
 
+#[cfg_attr(
+    not(gear_reference),
+    ignore = "reference folder not found (GEAR_REFERENCE_DIR)"
+)]
 #[test]
 fn backlash_stays_in_the_reference_tube() {
     let a = args("backlash", false);
@@ -178,6 +201,10 @@ fn backlash_stays_in_the_reference_tube() {
     assert_eq!(run.events.len(), 21, "{:?}", run.statistics);
 }
 
+#[cfg_attr(
+    not(gear_reference),
+    ignore = "reference folder not found (GEAR_REFERENCE_DIR)"
+)]
 #[test]
 fn bearing_friction_stays_in_the_reference_tube() {
     let a = args("bearing", false);

@@ -3,7 +3,7 @@
 
 use examples::cli::ExampleArgs;
 use examples::models::{dry_friction_wheel, two_track};
-use examples::reference::{reference_dir, tube_compare, Trajectories};
+use examples::reference::assert_in_tube;
 
 fn args(name: &str) -> ExampleArgs {
     ExampleArgs {
@@ -12,25 +12,10 @@ fn args(name: &str) -> ExampleArgs {
     }
 }
 
-/// Compares every `signals` of `file` written into `out` with the reference `reference`.
-fn assert_in_tube(out: &std::path::Path, file: &str, reference: &str, signals: &[&str]) {
-    let Some(dir) = reference_dir() else {
-        eprintln!("SKIPPED: reference folder not found (set GEAR_REFERENCE_DIR or place shared/ beside the workspace)");
-        return;
-    };
-    let reference = Trajectories::read(&dir.join(reference)).unwrap();
-    let ours = Trajectories::read(&out.join(file)).unwrap();
-    let mut failed = vec![];
-    for signal in signals {
-        let r = tube_compare(&reference, &ours, signal, signal, 2e-3).unwrap();
-        println!("{r:?}");
-        if r.outside > 0 {
-            failed.push(r);
-        }
-    }
-    assert!(failed.is_empty(), "outside the tube: {failed:?}");
-}
-
+#[cfg_attr(
+    not(gear_reference),
+    ignore = "reference folder not found (GEAR_REFERENCE_DIR)"
+)]
 #[test]
 fn dry_friction_wheel_stays_in_the_reference_tube() {
     let a = args("dry-friction-wheel");
@@ -44,6 +29,10 @@ fn dry_friction_wheel_stays_in_the_reference_tube() {
     );
 }
 
+#[cfg_attr(
+    not(gear_reference),
+    ignore = "reference folder not found (GEAR_REFERENCE_DIR)"
+)]
 #[test]
 fn two_track_stays_in_the_reference_tube() {
     let a = args("two-track");
