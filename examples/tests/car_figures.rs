@@ -4,12 +4,34 @@
 
 use examples::cli::ExampleArgs;
 use examples::figures::car_figures::{column, uniform, Quantity, CAR_FIGURES, STICK_SLIP_STUDY};
-use examples::figures::car_runs::{car_scenario, simulate_all};
+use examples::figures::car_runs::{car_scenario, simulate_all, CarScenario, SCENARIOS};
 use examples::figures::measures::order_amplitude;
-use vehicle::tvd::{ideal, TvdCarScenario, TvdParameters};
+use gearsim::model::{ComponentSpec, LoadedModel};
+use planar_mech::{Run, SimulationOptions};
+use vehicle::tvd::{ideal, TvdCarRun, TvdParameters};
 
-fn scenario(stem: &str) -> TvdCarScenario {
+fn scenario(stem: &str) -> &'static CarScenario {
     car_scenario(stem).unwrap()
+}
+
+/// The `tvd_car` run of a car model file.
+fn car_run(file: &LoadedModel) -> &TvdCarRun {
+    match &file.model.components[..] {
+        [ComponentSpec::TvdCar(car)] => &car.run,
+        _ => panic!("one tvd_car component expected"),
+    }
+}
+
+/// The run file `file` of scenario `stem`, simulated for `end` seconds.
+fn simulate_run_file(stem: &str, file: &str, end: f64) -> Run {
+    let r = scenario(stem)
+        .runs
+        .iter()
+        .find(|r| r.file.ends_with(file))
+        .unwrap();
+    let mut loaded = r.load().unwrap();
+    loaded.model.simulation.end_time = end;
+    loaded.run().unwrap()
 }
 
 #[test]
@@ -32,15 +54,15 @@ fn every_car_figure_quick_writes_png_svg_and_csv_with_a_column_per_run() {
         let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
         let runs = scenario(figure.scenario).runs;
         let mut expected = vec!["time [s]".to_string()];
-        for r in &runs {
+        for r in runs {
             expected.push(format!(
                 "{} [{}]",
-                column(&r.label, figure.quantity),
+                column(r.label, figure.quantity),
                 figure.quantity.unit()
             ));
             // The legend names the configuration as the paper does.
             assert!(
-                svg.contains(&r.label),
+                svg.contains(r.label),
                 "{}: legend lacks `{}`",
                 figure.name,
                 r.label
@@ -60,12 +82,8 @@ fn every_car_figure_quick_writes_png_svg_and_csv_with_a_column_per_run() {
 #[test]
 fn fixed_eta_splits_the_wheel_torques_by_k_tv_times_the_differential_torque() {
     let s = scenario("nominal_driveshafts");
-    let fixed = TvdCarScenario {
-        runs: vec![s.runs[0].clone()],
-        ..s
-    };
-    assert_eq!(fixed.runs[0].label, "Fixed eta");
-    let run = &simulate_all(&fixed, 4.0).unwrap()[0].run;
+    assert_eq!(s.runs[0].label, "Fixed eta");
+    let run = &simulate_all(&s.runs[..1], Some(4.0)).unwrap()[0].run;
     let (right, left) = (
         uniform(run, "driveshaft_rr.tau", 4.0).unwrap(),
         uniform(run, "driveshaft_rl.tau", 4.0).unwrap(),
@@ -87,11 +105,7 @@ fn fixed_eta_splits_the_wheel_torques_by_k_tv_times_the_differential_torque() {
 #[test]
 fn eccentricity_puts_the_first_stage_rotation_order_into_the_wheel_torque() {
     let s = scenario("eccentricity");
-    let short = TvdCarScenario {
-        runs: s.runs[..2].to_vec(),
-        ..s
-    };
-    let runs = simulate_all(&short, 4.0).unwrap();
+    let runs = simulate_all(&s.runs[..2], Some(4.0)).unwrap();
     let amplitude = |i: usize, order: f64| {
         let torque = uniform(&runs[i].run, Quantity::WheelTorque.channel(), 4.0).unwrap();
         let angle = uniform(&runs[i].run, "main_motor.w", 4.0)
@@ -106,4 +120,104 @@ fn eccentricity_puts_the_first_stage_rotation_order_into_the_wheel_torque() {
     );
     assert!(with > 10.0 * without, "{with} vs {without}");
     assert!(neighbours.iter().all(|&n| with > 4.0 * n), "{neighbours:?}");
+}
+
+/// Every run file of the car scenarios loads and builds the full car (ten meshes, the
+/// chassis), its `tvd_car` run has the scenario's label, and it runs 10 s on the 1 ms grid at
+/// rtol 1e-6, atol 1e-9; the eccentricity runs force the first spur stage.
+#[test]
+fn every_car_run_file_builds_the_car_under_its_label() {
+    let drive = TvdParameters::shipped().unwrap();
+    for s in SCENARIOS {
+        assert_eq!(s.runs.len(), 3, "{}", s.stem);
+        for r in s.runs {
+            assert!(
+                r.file.starts_with(&format!("figures/{}/", s.stem)),
+                "{}",
+                r.file
+            );
+            let file = r.load().unwrap();
+            let car = car_run(&file);
+            assert_eq!(car.label, r.label, "{}", r.file);
+            let options = file.model.simulation.resolve();
+            assert_eq!(
+                options,
+                SimulationOptions {
+                    rtol: 1e-6,
+                    atol: 1e-9,
+                    ..SimulationOptions::new(10.0, 1e-3)
+                },
+                "{}",
+                r.file
+            );
+            let (_, ports) = car.model(&drive).unwrap();
+            assert_eq!(ports.meshes.len(), 10);
+            let model = file.build().unwrap();
+            assert!(model.body_names().contains(&"chassis"));
+            let forced = car.configuration.forcing.contains_key("tvd.spur1");
+            assert_eq!(forced, r.file.contains("/eccentricity_"), "{}", r.file);
+        }
+    }
+}
+
+/// The scenarios of Fig. 11–14 run the paper's maneuver from standstill, as
+/// [`TvdCarRun::paper_maneuver`] builds it.
+#[test]
+fn the_figure_scenarios_run_the_paper_maneuver() {
+    for stem in ["nominal_driveshafts", "stiff_driveshafts"] {
+        for r in scenario(stem).runs {
+            let file = r.load().unwrap();
+            let car = car_run(&file);
+            let m = TvdCarRun::paper_maneuver(car.configuration.clone());
+            assert_eq!(car.main_motor, m.main_motor, "{}", r.file);
+            assert_eq!(car.diff_motor, m.diff_motor, "{}", r.file);
+            assert_eq!(car.initial_speed, 0.0, "{}", r.file);
+        }
+    }
+}
+
+/// The car starts from rest under the main motor's torque ramp and drives straight: the
+/// wheels turn (nearly) equally, the differential motor stands, the car accelerates forwards.
+#[test]
+fn the_car_accelerates_straight_with_the_drive() {
+    let run = simulate_run_file("nominal_driveshafts", "/fixed_eta.json", 0.2);
+    let (vx, yaw) = (
+        run.last("chassis.vx").unwrap(),
+        run.last("chassis.w").unwrap(),
+    );
+    let (left, right) = (
+        run.last("wheel_rl.w").unwrap(),
+        run.last("wheel_rr.w").unwrap(),
+    );
+    println!(
+        "v = {vx} m/s, yaw rate {yaw}, wheels {left} / {right}, {}",
+        run.statistics
+    );
+    assert!(vx > 0.0 && vx.is_finite());
+    // The lossy differential splits nearly evenly (its friction biases the split slightly).
+    assert!(
+        (left - right).abs() < 2e-2 * left.abs().max(1e-9),
+        "{left} vs {right}"
+    );
+    assert!(yaw.abs() < 1e-3, "yaw rate {yaw}");
+    assert!(
+        run.last("diff_motor.w").unwrap().abs() < 1e-2 * run.last("main_motor.w").unwrap().abs()
+    );
+}
+
+/// Through the main motor's torque ramp (0–1 s, the figure tolerances) BDF's Newton iteration
+/// converges: with the forward-difference Jacobian it diverged on every other step here (12 350
+/// failures in 22 254 steps, order 1, h ≈ 3e-5 s — docs/decisions.md §14); the central
+/// difference leaves a handful.
+#[test]
+fn newton_converges_through_the_torque_ramp() {
+    let s = simulate_run_file("nominal_driveshafts", "/fixed_eta.json", 1.0).statistics;
+    println!("{s}");
+    assert!(s.steps < 2000, "{} steps", s.steps);
+    assert!(
+        s.nonlinear_failures * 50 < s.steps,
+        "{} Newton failures in {} steps",
+        s.nonlinear_failures,
+        s.steps
+    );
 }

@@ -1,6 +1,6 @@
-//! The stick-slip study (`examples/data/stick_slip_study.json`, not a paper figure): a tooth
-//! friction that falls with speed inside the differential's sliding range (Stribeck, μ_S = 0.2
-//! → μ_C = 0.05 at v_S = 0.1 mm/s) makes the pre-loaded Ravigneaux set stick and slip against
+//! The stick-slip study (`examples/models/figures/stick_slip_study/*.json`, not a paper
+//! figure): a tooth friction that falls with speed inside the differential's sliding range
+//! (Stribeck, μ_S = 0.2 → μ_C = 0.05 at v_S = 0.1 mm/s) makes the pre-loaded Ravigneaux set stick and slip against
 //! the elastic driveshafts — a saw-tooth wheel torque; the same sliding friction without the
 //! static peak (Coulomb μ = 0.05) slides steadily; ten times stiffer, damped driveshafts
 //! shrink the oscillation.
@@ -12,7 +12,7 @@ use examples::figures::car_runs::{car_scenario, simulate_all};
 fn friction_falling_with_speed_makes_the_differential_stick_slip_against_elastic_driveshafts() {
     let scenario = car_scenario("stick_slip_study").unwrap();
     let end = 4.0;
-    let runs = simulate_all(&scenario, end).unwrap();
+    let runs = simulate_all(scenario.runs, Some(end)).unwrap();
     let measures: Vec<(usize, f64)> = runs
         .iter()
         .map(|r| {

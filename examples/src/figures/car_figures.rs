@@ -1,7 +1,7 @@
 //! The paper's Fig. 11–16: the right rear wheel torque and the differential motor speed of
 //! the full car (vehicle + TVD + driveshafts + motors) for the runs of one scenario each:
 //!
-//! | figure | scenario (`vehicle/data/figures/`) | shows |
+//! | figure | scenario ([`SCENARIOS`](super::car_runs::SCENARIOS)) | shows |
 //! |---|---|---|
 //! | `fig11_wheel_torque` | `nominal_driveshafts` | right wheel torque, Table 1 configurations |
 //! | `fig12_diff_motor_speed` | `nominal_driveshafts` | differential motor speed |
@@ -9,7 +9,9 @@
 //! | `fig14_diff_motor_speed_stiff` | `stiff_driveshafts` | as Fig. 12 |
 //! | `fig15_wheel_torque_eccentricity` | `eccentricity` | 10 µm eccentricity on the first spur stage |
 //! | `fig16_diff_motor_speed_eccentricity` | `eccentricity` | as Fig. 15, with a close-up |
-//! | `stick_slip_wheel_torque` | `stick_slip_study` (`examples/data/`) | not in the paper: the stick-slip a friction falling with speed gives |
+//! | `stick_slip_wheel_torque` | `stick_slip_study` | not in the paper: the stick-slip a friction falling with speed gives |
+//!
+//! The runs of scenario `<scenario>` are the model files `examples/models/figures/<scenario>/*.json`.
 //!
 //! Each writes `<figure>.csv` (`time [s]`, then one column `<run>.<channel> [unit]` per run,
 //! `<run>` the run's label in snake case, on the 1 ms output grid), `.png` and `.svg`, and prints

@@ -1,7 +1,8 @@
 //! The simulations behind Fig. 11–16 and the stick-slip study: every run of one of the car
-//! scenarios — the paper's (`vehicle/data/figures/*.json`, see [`vehicle::tvd::paper_figures`])
-//! and the examples' own studies ([`STUDIES`], `examples/data/*.json`) — on the full model
-//! (vehicle + TVD + driveshafts + motors), the runs of a scenario in parallel threads.
+//! scenarios — the paper's and the examples' own studies ([`SCENARIOS`]) — on the full model
+//! (vehicle + TVD + driveshafts + motors), each from its model file
+//! `examples/models/figures/<scenario>/<run>.json` (a `tvd_car` component), the runs of a
+//! scenario in parallel threads.
 //!
 //! Two figures show each scenario (wheel torque and differential-motor speed), so the runs are
 //! kept for the process: the second figure of a pair reuses them.
@@ -10,24 +11,127 @@ use std::collections::HashMap;
 use std::sync::{Arc, Mutex, OnceLock};
 use std::time::Instant;
 
-use planar_mech::{simulate, Run, SimulationOptions, Statistics};
-use vehicle::tvd::{paper_figures, TvdCarScenario, TvdParameters};
+use gearsim::model::LoadedModel;
+use planar_mech::{Run, Statistics};
 
-/// Output interval of the car runs, s.
+use crate::model_files;
+
+/// The grid the figures resample the runs to (their CSV), s: the run files' output interval.
 pub const OUTPUT_INTERVAL: f64 = 1e-3;
 /// Simulated time with `--quick`, s.
 pub const QUICK_END_TIME: f64 = 0.3;
-/// Relative tolerance of the car runs.
-pub const RTOL: f64 = 1e-6;
-/// Absolute tolerance of the car runs (angles, speeds, lag states).
-pub const ATOL: f64 = 1e-9;
+
+/// One run of a car scenario: its legend and its model file.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct CarRunFile {
+    /// The legend: the paper's name of the run (the label of the file's `tvd_car` run).
+    pub label: &'static str,
+    /// The model file, relative to `examples/models`.
+    pub file: &'static str,
+}
+
+impl CarRunFile {
+    /// Reads and parses the model file (with the plugin laws of `stribeck-friction` linked).
+    pub fn load(&self) -> Result<LoadedModel, Box<dyn std::error::Error>> {
+        stribeck_friction::link();
+        Ok(model_files::load(self.file)?)
+    }
+}
+
+/// A car scenario: the runs one pair of figures compares.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct CarScenario {
+    /// Its name (`nominal_driveshafts`, …): the folder of its run files under
+    /// `examples/models/figures`.
+    pub stem: &'static str,
+    /// What it shows.
+    pub title: &'static str,
+    /// The runs, in the legends' order.
+    pub runs: &'static [CarRunFile],
+}
+
+const fn run(label: &'static str, file: &'static str) -> CarRunFile {
+    CarRunFile { label, file }
+}
+
+/// The car scenarios: the paper's (nominal driveshafts: Fig. 11/12, stiff driveshafts: Fig.
+/// 13/14, eccentricity: Fig. 15/16) and the examples' own studies (the stick-slip study, whose
+/// laws come from the plugin crate `stribeck-friction`).
+pub const SCENARIOS: [CarScenario; 4] = [
+    CarScenario {
+        stem: "nominal_driveshafts",
+        title: "Nominal driveshafts (paper Fig. 11 and 12)",
+        runs: &[
+            run("Fixed eta", "figures/nominal_driveshafts/fixed_eta.json"),
+            run(
+                "Fixed eta with backlash",
+                "figures/nominal_driveshafts/fixed_eta_backlash.json",
+            ),
+            run(
+                "DIN 3990 eta with backlash",
+                "figures/nominal_driveshafts/din3990_backlash.json",
+            ),
+        ],
+    },
+    CarScenario {
+        stem: "stiff_driveshafts",
+        title: "Ten times stiffer and more damped driveshafts (paper Fig. 13 and 14)",
+        runs: &[
+            run("Fixed eta", "figures/stiff_driveshafts/fixed_eta.json"),
+            run(
+                "Fixed eta with backlash",
+                "figures/stiff_driveshafts/fixed_eta_backlash.json",
+            ),
+            run(
+                "DIN 3990 eta with backlash",
+                "figures/stiff_driveshafts/din3990_backlash.json",
+            ),
+        ],
+    },
+    CarScenario {
+        stem: "eccentricity",
+        title: "Eccentricity of 10 µm on both wheels of the first spur stage (paper Fig. 15 and 16)",
+        runs: &[
+            run(
+                "without eccentricity",
+                "figures/eccentricity/without_eccentricity.json",
+            ),
+            run(
+                "eccentricity, nominal driveshaft stiffness",
+                "figures/eccentricity/eccentricity_nominal_driveshafts.json",
+            ),
+            run(
+                "eccentricity, increased driveshaft stiffness",
+                "figures/eccentricity/eccentricity_stiff_driveshafts.json",
+            ),
+        ],
+    },
+    CarScenario {
+        stem: "stick_slip_study",
+        title: "Stick-slip study: Stribeck tooth friction in every mesh, state machine (not a paper figure)",
+        runs: &[
+            run(
+                "Coulomb mu 0.05, nominal driveshafts",
+                "figures/stick_slip_study/coulomb_nominal_driveshafts.json",
+            ),
+            run(
+                "Stribeck mu_S 0.2, nominal driveshafts",
+                "figures/stick_slip_study/stribeck_nominal_driveshafts.json",
+            ),
+            run(
+                "Stribeck mu_S 0.2, stiff driveshafts",
+                "figures/stick_slip_study/stribeck_stiff_driveshafts.json",
+            ),
+        ],
+    },
+];
 
 /// One simulated configuration of a scenario.
 #[derive(Debug, Clone)]
 pub struct CarRun {
     /// The legend: the paper's name of the run.
     pub label: String,
-    /// The recorded run (all channels).
+    /// The recorded run (the channels its file's `output` names).
     pub run: Run,
     /// Wall time of the simulation, s.
     pub wall: f64,
@@ -36,7 +140,8 @@ pub struct CarRun {
 /// All runs of one scenario.
 #[derive(Debug, Clone)]
 pub struct ScenarioRuns {
-    /// The scenario's file stem (`nominal_driveshafts`, `stiff_driveshafts`, `eccentricity`).
+    /// The scenario's name (`nominal_driveshafts`, `stiff_driveshafts`, `eccentricity`,
+    /// `stick_slip_study`).
     pub stem: String,
     /// Simulated time, s.
     pub end_time: f64,
@@ -65,27 +170,12 @@ impl ScenarioRuns {
     }
 }
 
-/// The examples' own car studies (not paper figures), as (file stem, text of
-/// `examples/data/<stem>.json`). Their laws may come from the plugin crate `stribeck-friction`.
-pub const STUDIES: [(&str, &str); 1] = [(
-    "stick_slip_study",
-    include_str!("../../data/stick_slip_study.json"),
-)];
-
-/// The car scenario `stem`: one of the paper's ([`paper_figures`]) or of [`STUDIES`].
-pub fn car_scenario(stem: &str) -> Result<TvdCarScenario, Box<dyn std::error::Error>> {
-    if let Some((_, text)) = STUDIES.iter().find(|(s, _)| *s == stem) {
-        stribeck_friction::link();
-        return Ok(TvdCarScenario::from_json(
-            &format!("examples/data/{stem}.json"),
-            text,
-        )?);
-    }
-    paper_figures()?
-        .into_iter()
-        .find(|(s, _)| *s == stem)
-        .map(|(_, scenario)| scenario)
-        .ok_or_else(|| format!("no shipped car scenario `{stem}`").into())
+/// The car scenario `stem` ([`SCENARIOS`]).
+pub fn car_scenario(stem: &str) -> Result<&'static CarScenario, Box<dyn std::error::Error>> {
+    SCENARIOS
+        .iter()
+        .find(|s| s.stem == stem)
+        .ok_or_else(|| format!("no car scenario `{stem}`").into())
 }
 
 type Cache = Mutex<HashMap<(String, bool), Arc<ScenarioRuns>>>;
@@ -95,8 +185,8 @@ fn cache() -> &'static Cache {
     CACHE.get_or_init(Default::default)
 }
 
-/// The runs of the car scenario `stem` ([`car_scenario`]), simulated for its end time (`quick`:
-/// [`QUICK_END_TIME`]) on first use, then taken from the process' cache.
+/// The runs of the car scenario `stem` ([`car_scenario`]), simulated for their files' end
+/// time (`quick`: [`QUICK_END_TIME`]) on first use, then taken from the process' cache.
 pub fn scenario_runs(
     stem: &str,
     quick: bool,
@@ -106,15 +196,20 @@ pub fn scenario_runs(
         return Ok(runs.clone());
     }
     let scenario = car_scenario(stem)?;
-    let end = if quick {
-        QUICK_END_TIME.min(scenario.end_time)
-    } else {
-        scenario.end_time
-    };
+    let mut end = None;
+    for r in scenario.runs {
+        let e = r.load()?.model.simulation.end_time;
+        if end.is_some_and(|end| end != e) {
+            return Err(format!("{stem}: the runs' end times differ ({})", r.file).into());
+        }
+        end = Some(e);
+    }
+    let end = end.ok_or_else(|| format!("{stem}: no runs"))?;
+    let end = if quick { QUICK_END_TIME.min(end) } else { end };
     let runs = Arc::new(ScenarioRuns {
         stem: stem.to_string(),
         end_time: end,
-        runs: simulate_all(&scenario, end)?,
+        runs: simulate_all(scenario.runs, Some(end))?,
     });
     cache()
         .lock()
@@ -123,29 +218,26 @@ pub fn scenario_runs(
     Ok(runs)
 }
 
-/// Simulates every run of `scenario` for `end` seconds, one thread per run.
+/// Simulates the model files of `runs`, for `end` seconds if given (else each for its
+/// file's end time), one thread per run; each run keeps its file's output channels.
 pub fn simulate_all(
-    scenario: &TvdCarScenario,
-    end: f64,
+    runs: &[CarRunFile],
+    end: Option<f64>,
 ) -> Result<Vec<CarRun>, Box<dyn std::error::Error>> {
-    let drive = TvdParameters::shipped()?;
-    let options = SimulationOptions {
-        rtol: RTOL,
-        atol: ATOL,
-        ..SimulationOptions::new(end, OUTPUT_INTERVAL)
-    };
     let results: Vec<Result<CarRun, String>> = std::thread::scope(|s| {
-        let handles: Vec<_> = scenario
-            .runs
+        let handles: Vec<_> = runs
             .iter()
             .map(|r| {
-                let (drive, options) = (&drive, &options);
                 s.spawn(move || {
-                    let (model, _) = r.model(drive).map_err(|e| format!("{}: {e}", r.label))?;
+                    let fail = |e: &dyn std::fmt::Display| format!("{}: {e}", r.file);
+                    let mut file = r.load().map_err(|e| fail(&e))?;
+                    if let Some(end) = end {
+                        file.model.simulation.end_time = end;
+                    }
                     let started = Instant::now();
-                    let run = simulate(model, options).map_err(|e| format!("{}: {e}", r.label))?;
+                    let run = file.run().map_err(|e| fail(&e))?;
                     Ok(CarRun {
-                        label: r.label.clone(),
+                        label: r.label.to_string(),
                         run,
                         wall: started.elapsed().as_secs_f64(),
                     })

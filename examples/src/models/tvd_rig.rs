@@ -72,11 +72,21 @@ pub fn run_model(
     Ok(run)
 }
 
+/// One configuration's run: its stem, its configuration's name, the run, the simulated and
+/// the wall time (s).
+struct ConfigurationRun {
+    stem: &'static str,
+    name: String,
+    run: Run,
+    end: f64,
+    wall: f64,
+}
+
 /// Runs all three configurations through the whole maneuver (10 s, `--quick`: 0.1 s), one
 /// thread each, and returns the DIN 3990 run.
 pub fn run(args: &ExampleArgs) -> Result<Run, Box<dyn std::error::Error>> {
     let end = args.quick.then_some(QUICK_END_TIME);
-    let results: Vec<Result<(String, String, Run, f64, f64), String>> = std::thread::scope(|s| {
+    let results: Vec<Result<ConfigurationRun, String>> = std::thread::scope(|s| {
         let handles: Vec<_> = CONFIGURATIONS
             .iter()
             .map(|&(stem, file)| {
@@ -92,7 +102,13 @@ pub fn run(args: &ExampleArgs) -> Result<Run, Box<dyn std::error::Error>> {
                     let run = run_model(&loaded, args, &csv).map_err(|e| format!("{name}: {e}"))?;
                     let wall = started.elapsed().as_secs_f64();
                     let end = loaded.model.simulation.end_time;
-                    Ok((stem.to_string(), name, run, end, wall))
+                    Ok(ConfigurationRun {
+                        stem,
+                        name,
+                        run,
+                        end,
+                        wall,
+                    })
                 })
             })
             .collect();
@@ -103,14 +119,17 @@ pub fn run(args: &ExampleArgs) -> Result<Run, Box<dyn std::error::Error>> {
     });
     let mut din = None;
     for result in results {
-        let (stem, name, run, end, wall) = result?;
+        let r = result?;
         println!(
-            "  {name}: {end} s in {wall:.2} s wall (real-time factor {:.3}); {}",
-            wall / end,
-            run.statistics
+            "  {}: {} s in {:.2} s wall (real-time factor {:.3}); {}",
+            r.name,
+            r.end,
+            r.wall,
+            r.wall / r.end,
+            r.run.statistics
         );
-        if stem == "din3990_backlash" {
-            din = Some(run);
+        if r.stem == "din3990_backlash" {
+            din = Some(r.run);
         }
     }
     din.ok_or_else(|| "no DIN 3990 configuration".into())

@@ -33,30 +33,6 @@ pub struct TvdCarRun {
     pub initial_speed: f64,
 }
 
-/// A figure's runs and its duration, read from a scenario file (`vehicle/data/figures/*.json`).
-#[derive(Debug, Clone, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct TvdCarScenario {
-    /// Title of the figure set.
-    pub title: String,
-    /// Simulated time, s.
-    pub end_time: f64,
-    /// The runs compared in the figure.
-    pub runs: Vec<TvdCarRun>,
-}
-
-impl TvdCarScenario {
-    /// Parses a scenario; errors name the file, line and column.
-    pub fn from_json(file: &str, text: &str) -> Result<Self, TvdError> {
-        serde_json::from_str(text).map_err(|e| TvdError::Parse {
-            file: file.to_string(),
-            line: e.line(),
-            column: e.column(),
-            message: e.to_string(),
-        })
-    }
-}
-
 /// The names of the drive and motor parts of the car model.
 pub const MAIN_MOTOR: &str = "main_motor";
 /// The differential motor element.
@@ -139,32 +115,4 @@ impl TvdCarRun {
         ));
         Ok(ports)
     }
-}
-
-/// The paper's figure scenarios shipped with the crate (`vehicle/data/figures/*.json`), as (file
-/// stem, scenario): nominal driveshafts (Fig. 11/12), stiff driveshafts (Fig. 13/14),
-/// eccentricity (Fig. 15/16).
-pub fn paper_figures() -> Result<Vec<(&'static str, TvdCarScenario)>, TvdError> {
-    [
-        (
-            "nominal_driveshafts",
-            include_str!("../../data/figures/nominal_driveshafts.json"),
-        ),
-        (
-            "stiff_driveshafts",
-            include_str!("../../data/figures/stiff_driveshafts.json"),
-        ),
-        (
-            "eccentricity",
-            include_str!("../../data/figures/eccentricity.json"),
-        ),
-    ]
-    .into_iter()
-    .map(|(stem, text)| {
-        Ok((
-            stem,
-            TvdCarScenario::from_json(&format!("vehicle/data/figures/{stem}.json"), text)?,
-        ))
-    })
-    .collect()
 }

@@ -20,7 +20,7 @@ mod ravigneaux;
 mod spur_train;
 mod superimposing;
 
-pub use car::{paper_figures, TvdCarRun, TvdCarScenario, DIFF_MOTOR, MAIN_MOTOR};
+pub use car::{TvdCarRun, DIFF_MOTOR, MAIN_MOTOR};
 pub use configuration::{table1, MeshConfiguration, MeshLaws, TvdUnit};
 pub use error::TvdError;
 pub use parameters::{
