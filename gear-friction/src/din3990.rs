@@ -16,8 +16,12 @@ use crate::MeshLosses;
 /// K_Bγ = 1 (spur gears, ε_γ ≤ 2). Clamps of clause 5.1: w_Bt ≥ 150 N/mm, reference-circle
 /// speed ≤ 50 m/s. The formula grows without bound as v_ΣC → 0: below `minimum_sum_velocity`
 /// μ is held at its value there (the standard's validity limit is 1 m/s at the reference
-/// circle; below it the standard only says the real μ is higher), and that value also sets the
-/// static limit of the stuck mode, so static and low-speed sliding friction agree. The mesh
+/// circle; below it the standard only says the real μ is higher). The static limit of the
+/// stuck mode is the formula evaluated at `static_sum_velocity` — by default the hold
+/// velocity, so static and low-speed sliding friction agree; a lower value is an *assumption
+/// beyond the standard* (the paper's "low speeds lead to high friction"): the implied static
+/// μ_s = μ(v_static) = μ(v_hold) (v_hold / v_static)^0.2 ([`Din3990::static_coefficient`]);
+/// above μ_s ≈ 0.15 it exceeds what lubricated boundary friction of steel gears gives. The mesh
 /// loses μ H_V of the transmitted power (η = 1 − μ H_V). Parameters in SI (Pa·s, m, m/s); the
 /// conversion to the standard's units is in [`Din3990::coefficient`]. Source: DIN 3990-4 and
 /// ISO/TR 13989-2:2000 (integral temperature method), formulas (1)–(7) and clause 5.1.
@@ -37,6 +41,10 @@ pub struct Din3990 {
     /// Sum velocity below which μ is held, m/s (default 2 sin 20° ≈ 0.684: 1 m/s at the pitch line).
     #[serde(default = "default_minimum_sum_velocity")]
     pub minimum_sum_velocity: f64,
+    /// Sum velocity at which the static (stuck) limit is evaluated, m/s (default: the hold
+    /// velocity `minimum_sum_velocity`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub static_sum_velocity: Option<f64>,
 }
 
 fn one() -> f64 {
@@ -56,6 +64,7 @@ impl Default for Din3990 {
             lubricant: Lubricant::Mineral,
             load_factor: 1.0,
             minimum_sum_velocity: default_minimum_sum_velocity(),
+            static_sum_velocity: None,
         }
     }
 }
@@ -73,18 +82,30 @@ impl Din3990 {
         Ok(law)
     }
 
-    /// μ_mC at sum velocity `sum_velocity` (m/s) and the mesh's load and geometry.
+    /// μ_mC at sum velocity `sum_velocity` (m/s, held at `minimum_sum_velocity` below it) and
+    /// the mesh's load and geometry.
     pub fn coefficient_at(&self, mesh: &MeshState, sum_velocity: f64) -> f64 {
+        self.coefficient_held_at(mesh, sum_velocity, self.minimum_sum_velocity)
+    }
+
+    /// The static coefficient μ_s: the formula at `static_sum_velocity` (the hold velocity by
+    /// default).
+    pub fn static_coefficient(&self, mesh: &MeshState) -> f64 {
+        let v = self
+            .static_sum_velocity
+            .unwrap_or(self.minimum_sum_velocity);
+        self.coefficient_held_at(mesh, v, v.min(self.minimum_sum_velocity))
+    }
+
+    /// μ_mC at `sum_velocity`, held below `hold`.
+    fn coefficient_held_at(&self, mesh: &MeshState, sum_velocity: f64, hold: f64) -> f64 {
         let g = &mesh.geometry;
         let b_mm = mesh.pair.face_width * 1e3;
         let tangential = mesh.normal_force * mesh.pair.pressure_angle.cos();
         let w_bt = (self.load_factor * tangential / b_mm).max(150.0);
         // v = v_ΣC / (2 tan α_w cos α) is the reference-circle speed; clamp it at 50 m/s.
         let v_max = 100.0 * g.pressure_angle.tan() * mesh.pair.pressure_angle.cos();
-        let v_sum = sum_velocity.clamp(
-            self.minimum_sum_velocity,
-            v_max.max(self.minimum_sum_velocity),
-        );
+        let v_sum = sum_velocity.clamp(hold, v_max.max(hold));
         let rho_mm = g.reduced_radius * 1e3;
         let x_r = 2.2 * (self.roughness * 1e6 / rho_mm).powf(0.25);
         0.045
@@ -108,7 +129,7 @@ impl FrictionLaw for Din3990 {
     }
 
     fn static_force(&self, mesh: &MeshState, direction: f64) -> Option<f64> {
-        let mu = self.coefficient_at(mesh, self.minimum_sum_velocity);
+        let mu = self.static_coefficient(mesh);
         Some(MeshLosses::of_coefficient(mu, mesh).friction_force(mesh, direction))
     }
 
@@ -118,6 +139,9 @@ impl FrictionLaw for Din3990 {
         require_positive("lubricant", self.lubricant.factor())?;
         require_positive("load_factor", self.load_factor)?;
         require_positive("minimum_sum_velocity", self.minimum_sum_velocity)?;
+        if let Some(v) = self.static_sum_velocity {
+            require_positive("static_sum_velocity", v)?;
+        }
         Ok(())
     }
 }

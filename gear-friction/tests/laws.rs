@@ -123,6 +123,42 @@ fn din3990_clamps_load_and_holds_low_speed() {
     assert_relative_eq!(stuck, law.sliding_force(&slow.mesh), max_relative = 1e-12);
 }
 
+/// A static limit at v_static = v_hold / 2⁵ is twice the held sliding μ (μ ∝ v_Σ^−0.2), and
+/// the static force follows it; sliding friction is unchanged.
+#[test]
+fn din3990_static_limit_at_a_lower_sum_velocity() {
+    let standard = Din3990::default();
+    let law = Din3990 {
+        static_sum_velocity: Some(standard.minimum_sum_velocity / 32.0),
+        ..standard
+    };
+    let slow = worked(Box::new(law), 100.0, 1e-3);
+    let held = law.coefficient(&slow.mesh);
+    assert_relative_eq!(
+        standard.static_coefficient(&slow.mesh),
+        held,
+        max_relative = 1e-12
+    );
+    assert_relative_eq!(
+        law.static_coefficient(&slow.mesh),
+        2.0 * held,
+        max_relative = 1e-12
+    );
+    assert_relative_eq!(held, standard.coefficient(&slow.mesh), max_relative = 1e-12);
+    let (stuck, sliding) = (
+        law.static_force(&slow.mesh, 1.0).unwrap(),
+        law.sliding_force(&slow.mesh),
+    );
+    // F = μ H_V F_n / (1 − μ H_V)-type conversion: more than twice the force, not less.
+    assert!(stuck > 1.99 * sliding, "{stuck} vs {sliding}");
+    let bad = Din3990 {
+        static_sum_velocity: Some(0.0),
+        ..standard
+    };
+    let e = bad.validate().unwrap_err().to_string();
+    assert!(e.contains("static_sum_velocity"), "{e}");
+}
+
 #[test]
 fn fixed_efficiency_both_power_directions() {
     for (torque, w) in [
