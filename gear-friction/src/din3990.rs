@@ -42,8 +42,8 @@ pub struct Din3990 {
     #[serde(default = "default_minimum_sum_velocity")]
     pub minimum_sum_velocity: f64,
     /// Sum velocity at which the static (stuck) limit is evaluated, m/s (default: the hold
-    /// velocity `minimum_sum_velocity`).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    /// velocity `minimum_sum_velocity`; `null` in a file is the default).
+    #[serde(default)]
     pub static_sum_velocity: Option<f64>,
 }
 

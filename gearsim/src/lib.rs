@@ -34,6 +34,7 @@ pub mod model;
 pub mod plot;
 pub mod result;
 pub mod source;
+pub mod study;
 
 pub use error::{FileError, GearsimError};
 

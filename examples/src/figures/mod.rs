@@ -6,5 +6,5 @@ pub mod car_runs;
 pub mod fig05_epicyclic_geometry;
 pub mod fig10_motor_torques;
 pub mod involute_outline;
-pub mod measures;
+pub use gearsim::study::signal as measures;
 pub mod mesh_phase;

@@ -16,6 +16,20 @@ pub struct Cli {
     pub command: Command,
 }
 
+/// The subcommands of `gearsim sweep`.
+#[derive(Debug, Clone, Subcommand)]
+pub enum SweepCommand {
+    /// Joins the case files of the shard directories into one table (and the figures).
+    Merge {
+        /// The shard directories.
+        #[arg(required = true)]
+        dirs: Vec<PathBuf>,
+        /// The output directory.
+        #[arg(long)]
+        out: PathBuf,
+    },
+}
+
 /// The subcommands.
 #[derive(Debug, Clone, Subcommand)]
 pub enum Command {
@@ -54,6 +68,26 @@ pub enum Command {
     Model {
         /// The result file (`.csv`).
         result: PathBuf,
+    },
+    /// Runs a design study: every case of its axes, in parallel, into a table and figures.
+    #[command(args_conflicts_with_subcommands = true)]
+    Sweep {
+        /// `merge`: join the case files of shard directories.
+        #[command(subcommand)]
+        merge: Option<SweepCommand>,
+        /// The study file (`.json` or `.toml`, docs/sweeps.md).
+        study: Option<PathBuf>,
+        /// Directory of the case files, `table.csv` and the figures; re-running into it
+        /// skips the cases already there.
+        #[arg(long, default_value = "out/study")]
+        out: PathBuf,
+        /// Run only shard I of N (`I/N`, 0 ≤ I < N); default from `SLURM_ARRAY_TASK_ID` /
+        /// `SLURM_ARRAY_TASK_COUNT` or `JOB_COMPLETION_INDEX` / `GEARSIM_SHARD_COUNT`.
+        #[arg(long)]
+        shard: Option<String>,
+        /// Shortened runs (the study's `quick_end_time`).
+        #[arg(long)]
+        quick: bool,
     },
     /// Plots channels of a CSV result (PNG and SVG), one panel per unit.
     Plot {

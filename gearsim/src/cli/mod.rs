@@ -9,6 +9,8 @@
 //! gearsim channels RESULT.csv                    # the channels with units
 //! gearsim model RESULT.csv                       # the resolved model that produced the result
 //! gearsim plot RESULT.csv --channels a,b [--from T0 --to T1] --out fig.png
+//! gearsim sweep STUDY --out DIR [--shard I/N] [--quick]   # a design study (docs/sweeps.md)
+//! gearsim sweep merge DIR… --out DIR                      # join shards
 //! ```
 //!
 //! Exit codes: 0 on success, 2 for wrong input (a bad model file, an unknown law name, bad
@@ -31,6 +33,7 @@ mod args;
 mod inspect;
 mod laws;
 mod run;
+mod sweep;
 mod template;
 
 use std::io::Write;
@@ -38,7 +41,7 @@ use std::process::ExitCode;
 
 use clap::Parser;
 
-pub use args::{Cli, Command};
+pub use args::{Cli, Command, SweepCommand};
 
 use crate::error::GearsimError;
 
@@ -57,6 +60,20 @@ pub fn execute(cli: Cli) -> ExitCode {
         Command::Check { model } => run::check(&model),
         Command::Channels { result } => inspect::channels(&result),
         Command::Model { result } => inspect::model(&result),
+        Command::Sweep {
+            merge: Some(SweepCommand::Merge { dirs, out }),
+            ..
+        } => sweep::merge(&dirs, &out),
+        Command::Sweep {
+            study: Some(study),
+            out,
+            shard,
+            quick,
+            ..
+        } => sweep::sweep(&study, &out, shard.as_deref(), quick),
+        Command::Sweep { .. } => Err(GearsimError::Result(
+            "gearsim sweep: give a study file, or `merge DIR… --out DIR`".to_string(),
+        )),
         Command::Plot {
             result,
             channels,
