@@ -16,9 +16,11 @@
 mod clip;
 mod figure;
 pub mod font;
+mod heat_map;
 mod render;
 mod style;
 
 pub use figure::{Axis, Figure, LegendPosition, Panel, Series};
+pub use heat_map::{draw_heat_map, HeatMap};
 pub use render::draw;
 pub use style::{Dash, LineStyle, PALETTE};

@@ -22,13 +22,15 @@ const Y_LABEL_AREA: u32 = 86;
 /// Length of a legend's line sample, px.
 const LEGEND_SAMPLE: i32 = 40;
 /// Padding inside the legend box, px.
-const LEGEND_MARGIN: i32 = 12;
+pub(super) const LEGEND_MARGIN: i32 = 12;
 /// Gap between the plotting area and an outside legend, px.
-const LEGEND_GAP: i32 = 16;
+pub(super) const LEGEND_GAP: i32 = 16;
 /// Font of the legend entries.
-const LEGEND_FONT: (&str, u32) = (FAMILY, 18);
+pub(super) const LEGEND_FONT: (&str, u32) = (FAMILY, 18);
 /// Colour of the legend box's border.
-const LEGEND_BORDER: RGBColor = RGBColor(120, 120, 120);
+pub(super) const LEGEND_BORDER: RGBColor = RGBColor(120, 120, 120);
+/// Colour of the "×" that marks a heat-map cell without a value.
+pub(super) const CROSS_COLOUR: RGBColor = RGBColor(90, 90, 90);
 
 /// Writes `figure` as `out_dir/stem.png` and `out_dir/stem.svg` (creating `out_dir`).
 ///
@@ -37,30 +39,63 @@ const LEGEND_BORDER: RGBColor = RGBColor(120, 120, 120);
 /// range, a file that cannot be written.
 pub fn draw(figure: &Figure, out_dir: &Path, stem: &str) -> Result<(), Box<dyn Error>> {
     validate(figure, stem)?;
+    write_png_and_svg(figure, figure.size, out_dir, stem)
+}
+
+/// A picture that draws itself the same way onto the bitmap and the SVG backend.
+pub(super) trait Picture {
+    /// Draws the whole picture onto `root` (and presents it).
+    fn paint<DB: DrawingBackend>(
+        &self,
+        root: &DrawingArea<DB, Shift>,
+    ) -> Result<(), Box<dyn Error>>
+    where
+        DB::ErrorType: 'static;
+}
+
+impl Picture for Figure {
+    fn paint<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), Box<dyn Error>>
+    where
+        DB::ErrorType: 'static,
+    {
+        render(root, self)
+    }
+}
+
+/// Writes `picture` (`size` px) as `out_dir/stem.png` and `out_dir/stem.svg`, creating
+/// `out_dir`; errors name the file. `stem` must have passed [`check_stem`].
+pub(super) fn write_png_and_svg(
+    picture: &impl Picture,
+    size: (u32, u32),
+    out_dir: &Path,
+    stem: &str,
+) -> Result<(), Box<dyn Error>> {
     ensure_registered()?;
     std::fs::create_dir_all(out_dir)
         .map_err(|e| format!("cannot create {}: {e}", out_dir.display()))?;
     let png = out_dir.join(format!("{stem}.png"));
-    render(
-        &BitMapBackend::new(&png, figure.size).into_drawing_area(),
-        figure,
-    )
-    .map_err(|e| format!("{}: {e}", png.display()))?;
+    picture
+        .paint(&BitMapBackend::new(&png, size).into_drawing_area())
+        .map_err(|e| format!("{}: {e}", png.display()))?;
     let svg = out_dir.join(format!("{stem}.svg"));
-    render(
-        &SVGBackend::new(&svg, figure.size).into_drawing_area(),
-        figure,
-    )
-    .map_err(|e| format!("{}: {e}", svg.display()))?;
+    picture
+        .paint(&SVGBackend::new(&svg, size).into_drawing_area())
+        .map_err(|e| format!("{}: {e}", svg.display()))?;
     Ok(())
 }
 
-fn validate(figure: &Figure, stem: &str) -> Result<(), String> {
+/// Checks that `stem` is a plain file name (not empty, `.`, `..`, nor containing a slash).
+pub(super) fn check_stem(stem: &str) -> Result<(), String> {
     if stem.is_empty() || stem == "." || stem == ".." || stem.contains(['/', '\\']) {
         return Err(format!(
             "figure file stem `{stem}` must be a plain file name"
         ));
     }
+    Ok(())
+}
+
+fn validate(figure: &Figure, stem: &str) -> Result<(), String> {
+    check_stem(stem)?;
     let what = |msg: &str| format!("figure `{}`: {msg}", figure.title);
     if figure.panels.is_empty() {
         return Err(what("has no panels"));
@@ -169,11 +204,20 @@ fn fill_style((r, g, b): (u8, u8, u8)) -> ShapeStyle {
     RGBColor(mix(r), mix(g), mix(b)).filled()
 }
 
-/// What a legend entry shows: a line sample or a filled box.
+/// What a legend entry shows: a line sample, a filled box, or a heat-map cell.
 #[derive(Clone, Copy)]
-enum Sample {
+pub(super) enum Sample {
+    /// A line sample in the style.
     Line(LineStyle),
+    /// A box filled as [`Series::fill`] fills (the colour lightened over white).
     Fill((u8, u8, u8)),
+    /// A bordered box of exactly the colour, with a "×" if `cross`.
+    Cell {
+        /// The box's colour.
+        colour: (u8, u8, u8),
+        /// Whether a "×" (a cell without a value) is drawn on it.
+        cross: bool,
+    },
 }
 
 impl Sample {
@@ -203,7 +247,43 @@ impl Sample {
                 Rectangle::new([(x, y - 7), (x + LEGEND_SAMPLE, y + 7)], fill_style(colour))
                     .into_dyn()
             }
+            Sample::Cell {
+                colour: (r, g, b), ..
+            } => Rectangle::new(
+                CELL_SAMPLE.map(|(dx, dy)| (x + dx, y + dy)),
+                RGBColor(r, g, b).filled(),
+            )
+            .into_dyn(),
         }
+    }
+}
+
+/// The corners of a [`Sample::Cell`] relative to its left end, px.
+const CELL_SAMPLE: [(i32, i32); 2] = [(0, -9), (LEGEND_SAMPLE, 9)];
+
+impl Sample {
+    /// Draws the sample with its left end at `(x, y)` (pixels of `area`): its
+    /// [`element`](Self::element), and a cell's border and cross.
+    fn draw_at<DB: DrawingBackend>(
+        self,
+        area: &DrawingArea<DB, Shift>,
+        (x, y): (i32, i32),
+    ) -> Result<(), Box<dyn Error>>
+    where
+        DB::ErrorType: 'static,
+    {
+        area.draw(&self.element::<DB>((x, y)))?;
+        if let Sample::Cell { cross, .. } = self {
+            let corners = CELL_SAMPLE.map(|(dx, dy)| (x + dx, y + dy));
+            area.draw(&Rectangle::new(corners, LEGEND_BORDER))?;
+            if cross {
+                let font = TextStyle::from((FAMILY, 18).into_font())
+                    .color(&CROSS_COLOUR)
+                    .pos(Pos::new(HPos::Center, VPos::Center));
+                area.draw(&Text::new("×", (x + LEGEND_SAMPLE / 2, y), font))?;
+            }
+        }
+        Ok(())
     }
 }
 
@@ -219,7 +299,7 @@ fn legend_entries(panel: &Panel) -> Vec<(&str, Sample)> {
 }
 
 /// Width (px) to reserve right of the plotting area for an outside legend (0 without entries).
-fn outside_legend_width<DB: DrawingBackend>(
+pub(super) fn outside_legend_width<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     entries: &[(&str, Sample)],
 ) -> Result<u32, Box<dyn Error>>
@@ -237,8 +317,16 @@ where
     Ok(text + (LEGEND_SAMPLE + 10 + 2 * LEGEND_MARGIN + 2 * LEGEND_GAP) as u32)
 }
 
+/// Height of one legend entry, px.
+const LEGEND_LINE: i32 = (LEGEND_FONT.1 as i32 * 3) / 2;
+
+/// Height (px) of an outside legend box with `entries` entries.
+pub(super) fn outside_legend_height(entries: usize) -> i32 {
+    2 * LEGEND_MARGIN + LEGEND_LINE * entries as i32
+}
+
 /// Draws a legend box at the top left of `strip` (a panel's right-hand strip).
-fn draw_outside_legend<DB: DrawingBackend>(
+pub(super) fn draw_outside_legend<DB: DrawingBackend>(
     strip: &DrawingArea<DB, Shift>,
     entries: &[(&str, Sample)],
 ) -> Result<(), Box<dyn Error>>
@@ -248,19 +336,16 @@ where
     let font = LEGEND_FONT
         .into_text_style(strip)
         .pos(Pos::new(HPos::Left, VPos::Center));
-    let line = (LEGEND_FONT.1 as i32 * 3) / 2;
+    let line = LEGEND_LINE;
     let (w, _) = strip.dim_in_pixel();
     let (x0, y0) = (LEGEND_GAP, 0);
-    let (x1, y1) = (
-        w as i32 - LEGEND_GAP,
-        2 * LEGEND_MARGIN + line * entries.len() as i32,
-    );
+    let (x1, y1) = (w as i32 - LEGEND_GAP, outside_legend_height(entries.len()));
     strip.draw(&Rectangle::new([(x0, y0), (x1, y1)], WHITE.filled()))?;
     strip.draw(&Rectangle::new([(x0, y0), (x1, y1)], LEGEND_BORDER))?;
     for (k, (text, sample)) in entries.iter().enumerate() {
         let y = y0 + LEGEND_MARGIN + line * k as i32 + line / 2;
         let x = x0 + LEGEND_MARGIN;
-        strip.draw(&sample.element::<DB>((x, y)))?;
+        sample.draw_at(strip, (x, y))?;
         strip.draw(&Text::new(*text, (x + LEGEND_SAMPLE + 10, y), font.clone()))?;
     }
     Ok(())
@@ -336,7 +421,7 @@ where
     for (i, series) in panel.series.iter().enumerate() {
         let sample = Sample::of(series, i);
         let annotation = match sample {
-            Sample::Fill(colour) => {
+            Sample::Fill(colour) | Sample::Cell { colour, .. } => {
                 let style = fill_style(colour);
                 let polygons = visible_polygons(&series.points, &rect);
                 chart.draw_series(polygons.into_iter().map(|p| Polygon::new(p, style)))?
