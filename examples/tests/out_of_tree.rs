@@ -29,31 +29,7 @@ use planar_mech::{
 };
 use serde::{Deserialize, Serialize};
 
-/// Viscous tooth friction F_t = c |v_g| (N), c in N·s/m: the user's own law.
-#[derive(Debug, Clone, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct SpeedDrag {
-    coefficient: f64,
-}
-
-#[typetag::serde(name = "my_drive::SpeedDrag")]
-impl FrictionLaw for SpeedDrag {
-    fn sliding_force(&self, mesh: &MeshState) -> f64 {
-        self.coefficient * mesh.sliding_speed.abs()
-    }
-
-    fn validate(&self) -> Result<(), GearError> {
-        gear_core::require_non_negative("coefficient", self.coefficient).map(|_| ())
-    }
-}
-
-gear_core::inventory::submit! {
-    FrictionLawEntry {
-        name: "my_drive::SpeedDrag",
-        summary: "viscous tooth friction F_t = c |v_g| (out-of-tree test)",
-        default: || Box::new(SpeedDrag { coefficient: 1e4 }),
-    }
-}
+// LAW
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let laws = friction_laws();
@@ -120,6 +96,40 @@ fn toml_path(path: &Path) -> String {
             .replace('"', "\\\"")
     )
 }
+
+/// The user's friction law, viscous F_t = c |v_g|, registered as `name` with its catalogue
+/// entry (`summary`): the code that [`MAIN`] and [`LAWS`] hold at their `// LAW` line.
+fn law(name: &str, summary: &str) -> String {
+    LAW.replace("{NAME}", name).replace("{SUMMARY}", summary)
+}
+
+const LAW: &str = r##"/// Viscous tooth friction F_t = c |v_g| (N), c in N·s/m: the user's own law.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SpeedDrag {
+    coefficient: f64,
+}
+
+#[typetag::serde(name = "{NAME}")]
+impl FrictionLaw for SpeedDrag {
+    fn sliding_force(&self, mesh: &MeshState) -> f64 {
+        self.coefficient * mesh.sliding_speed.abs()
+    }
+
+    fn validate(&self) -> Result<(), GearError> {
+        gear_core::require_non_negative("coefficient", self.coefficient).map(|_| ())
+    }
+}
+
+gear_core::inventory::submit! {
+    FrictionLawEntry {
+        name: "{NAME}",
+        summary: "viscous tooth friction F_t = c |v_g| ({SUMMARY})",
+        default: || Box::new(SpeedDrag { coefficient: 1e4 }),
+    }
+}
+
+"##;
 
 fn manifest(workspace: &Path, name: &str, crates: &[&str]) -> String {
     let dep = |name: &str| {
@@ -233,12 +243,13 @@ fn a_fresh_crate_builds_and_simulates_a_spur_pair_with_its_own_law() {
         "gear-forcing",
         "planar-mech",
     ];
+    let main = MAIN.replace("// LAW\n", &law("my_drive::SpeedDrag", "out-of-tree test"));
     fresh_crate(
         workspace,
         &dir,
         "my-drive",
         &crates,
-        &[("src/main.rs", MAIN)],
+        &[("src/main.rs", &main)],
     );
     let stdout = cargo_run_ok(&dir, &target_dir(workspace), &[]);
 
@@ -264,38 +275,14 @@ fn a_fresh_crate_builds_and_simulates_a_spur_pair_with_its_own_law() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
-/// The user's law crate: a friction law and its catalogue entry, and `link()` for binaries.
+/// The user's law crate: the friction law of [`law`] and `link()` for binaries.
 const LAWS: &str = r##"//! A user's tooth-friction law.
 
 use gear_core::catalogue::FrictionLawEntry;
 use gear_core::{FrictionLaw, GearError, MeshState};
 use serde::{Deserialize, Serialize};
 
-/// Viscous tooth friction F_t = c |v_g| (N), c in N·s/m.
-#[derive(Debug, Clone, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct SpeedDrag {
-    coefficient: f64,
-}
-
-#[typetag::serde(name = "my_laws::SpeedDrag")]
-impl FrictionLaw for SpeedDrag {
-    fn sliding_force(&self, mesh: &MeshState) -> f64 {
-        self.coefficient * mesh.sliding_speed.abs()
-    }
-
-    fn validate(&self) -> Result<(), GearError> {
-        gear_core::require_non_negative("coefficient", self.coefficient).map(|_| ())
-    }
-}
-
-gear_core::inventory::submit! {
-    FrictionLawEntry {
-        name: "my_laws::SpeedDrag",
-        summary: "viscous tooth friction F_t = c |v_g| (out-of-tree gearsim test)",
-        default: || Box::new(SpeedDrag { coefficient: 1e4 }),
-    }
-}
+// LAW
 
 /// Names this crate so that a binary links its registrations.
 #[inline(never)]
@@ -344,7 +331,13 @@ fn a_user_crate_ships_its_own_gearsim_with_its_law() {
         "my-laws",
         &["gear-core", "gearsim"],
         &[
-            ("src/lib.rs", LAWS),
+            (
+                "src/lib.rs",
+                &LAWS.replace(
+                    "// LAW\n",
+                    &law("my_laws::SpeedDrag", "out-of-tree gearsim test"),
+                ),
+            ),
             ("src/bin/gearsim.rs", USER_GEARSIM),
             ("model.json", USER_MODEL),
         ],
