@@ -351,7 +351,13 @@ mod tests {
 
     /// A run of `channels` on t = 0, 1e-3, …, 2 s.
     fn run(channels: &[(&str, &dyn Fn(f64) -> f64)]) -> Run {
-        let time: Vec<f64> = (0..=2000).map(|k| k as f64 * 1e-3).collect();
+        run_on(1e-3, channels)
+    }
+
+    /// A run of `channels` on t = 0, step, …, 2 s.
+    fn run_on(step: f64, channels: &[(&str, &dyn Fn(f64) -> f64)]) -> Run {
+        let n = (2.0 / step).round() as usize;
+        let time: Vec<f64> = (0..=n).map(|k| k as f64 * step).collect();
         let mut r = Run {
             time: time.clone(),
             ..Run::default()
@@ -365,7 +371,7 @@ mod tests {
     fn value(m: Measure, r: &Run) -> f64 {
         m.evaluate(&Observed {
             run: r,
-            step: 1e-3,
+            step: r.time[1],
             wall: 0.5,
         })
         .unwrap()
@@ -433,24 +439,29 @@ mod tests {
             &r,
         );
         assert_eq!(fin, 10.0);
-        // A 10 Hz sine about a moving mean of 0.5 s: its standard deviation A/√2.
+        // A 10 Hz sine about a moving mean of 0.5 s (0.501 s of samples: the mean keeps 0.2 %
+        // of the sine): its standard deviation A/√2.
         let osc = Measure::Oscillation {
             channel: c,
             window: 0.5,
             from: 0.5,
             to: 1.5,
         };
-        assert!((value(osc, &r) - 3.0 / 2f64.sqrt()).abs() < 1e-3);
+        assert!((value(osc, &r) / (3.0 / 2f64.sqrt()) - 1.0).abs() < 3e-3);
         assert_eq!(value(Measure::WallTime, &r), 0.5);
     }
 
     #[test]
     fn the_order_amplitude_of_a_pure_sinusoid_is_its_amplitude() {
-        // φ = 2π · 5 t (5 rev/s), x = 0.7 cos(3 φ): order 3 has amplitude 0.7.
-        let r = run(&[
-            ("phi", &|t| TAU * 5.0 * t),
-            ("x", &|t| 0.7 * (3.0 * TAU * 5.0 * t).cos()),
-        ]);
+        // φ = 2π · 5 t (5 rev/s), x = 0.7 cos(3 φ) sampled every 10 µs: order 3 has amplitude
+        // 0.7 (the midpoint rule's error is (3 Δφ)²/24 ≈ 4e-8 of it).
+        let r = run_on(
+            1e-5,
+            &[
+                ("phi", &|t| TAU * 5.0 * t),
+                ("x", &|t| 0.7 * (3.0 * TAU * 5.0 * t).cos()),
+            ],
+        );
         let m = |order| Measure::OrderAmplitude {
             channel: "x".into(),
             angle: "phi".into(),
@@ -459,7 +470,7 @@ mod tests {
             to: 2.0,
         };
         let a3 = value(m(3.0), &r);
-        assert!((a3 - 0.7).abs() < 1e-6, "{a3}");
+        assert!((a3 / 0.7 - 1.0).abs() < 1e-6, "{a3}");
         assert!(value(m(2.0), &r) < 1e-6);
     }
 
