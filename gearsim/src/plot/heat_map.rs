@@ -53,6 +53,10 @@ pub struct HeatMap {
     /// first appearance (row 0 left to right, then row 1, …), and each cell shows its value
     /// as text (3 significant digits, "×" without a value) instead of a colour bar.
     pub classes: Option<Vec<Vec<Option<String>>>>,
+    /// Classes listed first in the legend, in this order, whether or not a cell has them, so
+    /// that maps of one study colour each class alike; other classes follow by first
+    /// appearance.
+    pub class_order: Vec<String>,
     /// `Some((label, inside))`: a region, `inside[row][column]`, outlined by a thick black line
     /// along the cell edges between cells inside and outside it (not along the map's border),
     /// named `label` in the legend (e.g. `μ_s = 0.15`).
@@ -428,7 +432,7 @@ impl<'a> Plan<'a> {
             }
             Some(classes) => {
                 check_shape("classes", classes, rows, columns)?;
-                let mut names: Vec<&str> = vec![];
+                let mut names: Vec<&str> = map.class_order.iter().map(String::as_str).collect();
                 let mut unclassified = false;
                 for (j, row) in classes.iter().enumerate() {
                     for (i, class) in row.iter().enumerate() {
@@ -1055,6 +1059,7 @@ mod tests {
             values,
             log_colour: true,
             classes: None,
+            class_order: vec![],
             contour: Some(("μ_s = 0.15 boundary".into(), inside)),
         };
         draw_heat_map(&map, &dir, "study").unwrap();

@@ -46,7 +46,33 @@ pub enum PlotSpec {
         /// Logarithmic colour scale.
         #[serde(default)]
         log_colour: bool,
+        /// The horizontal axis's label (default: the axis names).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        x_label: Option<String>,
+        /// The vertical axis's label (default: the axis name).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        y_label: Option<String>,
+        /// A region outlined on the map: the cells whose `column` is within the bounds.
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        contour: Option<Contour>,
     },
+}
+
+/// A region of a heat map: the cells whose `column` (an axis or a measure) is above `above`
+/// and below `below` (each optional), outlined and named `label` in the legend.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Contour {
+    /// The column.
+    pub column: String,
+    /// Lower bound (exclusive).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub above: Option<f64>,
+    /// Upper bound (exclusive).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub below: Option<f64>,
+    /// Its legend entry.
+    pub label: String,
 }
 
 fn io(file: &Path) -> impl FnOnce(Box<dyn std::error::Error>) -> GearsimError + '_ {
@@ -68,16 +94,15 @@ pub fn draw_all(study: &Study, table: &Table, out: &Path) -> Result<(), GearsimE
                 series,
             } => line(table, title, x, y, series.as_deref())
                 .and_then(|f| draw(&f, out, name).map_err(io(&out.join(name))))?,
-            PlotSpec::HeatMap {
-                name,
-                title,
-                x,
-                y,
-                value,
-                classes,
-                log_colour,
-            } => {
-                let map = heat_map(table, title, x, y, value, *classes, *log_colour)?;
+            PlotSpec::HeatMap { name, .. } => {
+                let order: Vec<String> = study
+                    .file
+                    .classes
+                    .iter()
+                    .map(|c| c.label.clone())
+                    .chain(["failed".to_string()])
+                    .collect();
+                let map = heat_map(table, plot, order)?;
                 draw_heat_map(&map, out, name).map_err(io(&out.join(name)))?
             }
         }
@@ -128,15 +153,22 @@ fn line(
     Ok(Figure::new(title, panel))
 }
 
-fn heat_map(
-    table: &Table,
-    title: &str,
-    x: &[String],
-    y: &str,
-    value: &str,
-    classes: bool,
-    log_colour: bool,
-) -> Result<HeatMap, GearsimError> {
+fn heat_map(table: &Table, plot: &PlotSpec, order: Vec<String>) -> Result<HeatMap, GearsimError> {
+    let PlotSpec::HeatMap {
+        title,
+        x,
+        y,
+        value,
+        classes,
+        log_colour,
+        x_label,
+        y_label,
+        contour,
+        ..
+    } = plot
+    else {
+        return Err(GearsimError::Result("not a heat map".to_string()));
+    };
     let xcs = x
         .iter()
         .map(|a| column(table, a))
@@ -146,6 +178,10 @@ fn heat_map(
         column(table, value)?,
         column(table, "class")?,
     );
+    let region = contour
+        .as_ref()
+        .map(|c| column(table, &c.column).map(|k| (k, c)))
+        .transpose()?;
     let mut x_ticks: Vec<String> = vec![];
     let mut y_ticks: Vec<String> = vec![];
     let key = |r: &Vec<String>| {
@@ -162,8 +198,10 @@ fn heat_map(
             y_ticks.push(r[yc].clone());
         }
     }
-    let mut values = vec![vec![None; x_ticks.len()]; y_ticks.len()];
-    let mut labels = vec![vec![None; x_ticks.len()]; y_ticks.len()];
+    let (rows, columns) = (y_ticks.len(), x_ticks.len());
+    let mut values: Vec<Vec<Option<f64>>> = vec![vec![None; columns]; rows];
+    let mut labels: Vec<Vec<Option<String>>> = vec![vec![None; columns]; rows];
+    let mut inside = vec![vec![false; columns]; rows];
     for r in &table.rows {
         let (i, j) = (
             y_ticks.iter().position(|t| *t == r[yc]).unwrap_or(0),
@@ -171,17 +209,23 @@ fn heat_map(
         );
         values[i][j] = r[vc].parse::<f64>().ok();
         labels[i][j] = Some(r[cc].clone()).filter(|c| !c.is_empty());
+        if let Some((k, c)) = region {
+            inside[i][j] = r[k]
+                .parse::<f64>()
+                .is_ok_and(|v| c.above.is_none_or(|a| v > a) && c.below.is_none_or(|b| v < b));
+        }
     }
     Ok(HeatMap {
         title: title.to_string(),
-        x_label: x.join(" / "),
+        x_label: x_label.clone().unwrap_or_else(|| x.join(" / ")),
         x_ticks,
-        y_label: y.to_string(),
+        y_label: y_label.clone().unwrap_or_else(|| y.to_string()),
         y_ticks,
         value_label: value.to_string(),
         values,
-        log_colour,
+        log_colour: *log_colour,
         classes: classes.then_some(labels),
-        contour: None,
+        class_order: if *classes { order } else { vec![] },
+        contour: region.map(|(_, c)| (c.label.clone(), inside)),
     })
 }
