@@ -116,6 +116,7 @@ pub fn simulate(model: Model, options: &SimulationOptions) -> Result<Run, Simula
     let mut recorder = Recorder::new(&system.borrow());
     let mut x0 = x0;
     recorder.sample(&system, 0.0, &x0);
+    system.borrow().check_channel_contract(0.0, &x0)?;
     let changed = system.borrow_mut().update_modes(0.0, &mut x0);
     if changed.is_empty() {
         recorder.run.pop_row();

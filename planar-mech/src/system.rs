@@ -6,7 +6,7 @@ use nalgebra::{Cholesky, DMatrix, DVector, Vector2, Vector3};
 use crate::block_cholesky::BlockCholesky;
 use crate::body::Motion;
 use crate::elements::{ElementContext, Loads};
-use crate::error::NonFinite;
+use crate::error::{NonFinite, SimulationError};
 use crate::model::Model;
 use crate::tree::{Anchor, Kinematics};
 
@@ -493,6 +493,29 @@ impl Dynamics {
     }
 
     /// Calls `record` of every element at (t, x), after `derivative`.
+    /// Checks that every element records exactly as many values as it names channels (an
+    /// element that does not would shift every later column of the result).
+    pub(crate) fn check_channel_contract(&self, t: f64, x: &[f64]) -> Result<(), SimulationError> {
+        let mut out = vec![];
+        for (i, e) in self.model.elements.iter().enumerate() {
+            out.clear();
+            e.record(&self.context(i, t, x), &mut out);
+            let named = e.channels().len();
+            if out.len() != named {
+                return Err(SimulationError::Element {
+                    time: t,
+                    element: e.name().to_string(),
+                    mode: String::new(),
+                    cause: format!(
+                        "it records {} values for its {named} channels (its result columns would shift)",
+                        out.len()
+                    ),
+                });
+            }
+        }
+        Ok(())
+    }
+
     pub(crate) fn record_elements(&self, t: f64, x: &[f64], out: &mut Vec<f64>) {
         for (i, e) in self.model.elements.iter().enumerate() {
             e.record(&self.context(i, t, x), out);
