@@ -2,7 +2,7 @@
 //! and one Jacobian-vector product of the `epicyclic` model and of the paper's full car
 //! (vehicle + TVD, *DIN 3990 with backlash*, state machine). Prints a table (ns per call).
 //!
-//! Run with `cargo bench -p examples --bench rhs`.
+//! Run with `cargo bench -p geardyn-examples --bench rhs`.
 
 use std::hint::black_box;
 use std::time::Instant;

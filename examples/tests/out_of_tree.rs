@@ -131,10 +131,23 @@ gear_core::inventory::submit! {
 
 "##;
 
+/// The published package of a workspace directory (the import name stays the directory's,
+/// `gear-core` → `gear_core`, as docs/extending.md's dependency lines write it).
+fn package(dir: &str) -> &str {
+    match dir {
+        "gear-core" => "geardyn-core",
+        "gear-elasticity" => "geardyn-elasticity",
+        "gear-forcing" => "geardyn-forcing",
+        "planar-mech" => "geardyn-planar",
+        other => other,
+    }
+}
+
 fn manifest(workspace: &Path, name: &str, crates: &[&str]) -> String {
     let dep = |name: &str| {
         format!(
-            "{name} = {{ path = {} }}\n",
+            "{name} = {{ package = \"{}\", path = {} }}\n",
+            package(name),
             toml_path(&workspace.join(name))
         )
     };

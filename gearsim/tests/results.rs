@@ -53,7 +53,12 @@ fn rerunning_the_embedded_model_reproduces_the_result_bit_for_bit() {
         "{}",
         record.producer
     );
-    for krate in ["gear-core", "planar-mech", "vehicle", "gearsim"] {
+    for krate in [
+        "geardyn-core",
+        "geardyn-planar",
+        "geardyn-vehicle",
+        "gearsim",
+    ] {
         assert!(record.crates.contains_key(krate), "{:?}", record.crates);
     }
     // Defaults written out: every solver option, the mesh's default forcing law.

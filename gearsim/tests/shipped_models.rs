@@ -1,7 +1,6 @@
 //! Every shipped model file (`examples/models/**/*.json|toml`) parses and builds, and its
 //! resolved form (defaults written out) parses and builds to the same channels.
 
-
 use std::path::{Path, PathBuf};
 
 use gearsim::model::LoadedModel;

@@ -15,7 +15,7 @@ use crate::model::ModelFile;
 pub struct Provenance {
     /// The program that wrote the result, e.g. `gearsim 0.1.0`.
     pub producer: String,
-    /// The versions of the crates that computed it, by package directory name.
+    /// The versions of the crates that computed it, by package name.
     pub crates: BTreeMap<String, String>,
     /// The model file as it was given (its name).
     pub source: String,
@@ -34,12 +34,12 @@ pub struct Provenance {
 /// The versions of the library crates linked into this program.
 pub fn crate_versions() -> BTreeMap<String, String> {
     [
-        ("gear-core", gear_core::VERSION),
-        ("gear-friction", gear_friction::VERSION),
-        ("gear-elasticity", gear_elasticity::VERSION),
-        ("gear-forcing", gear_forcing::VERSION),
-        ("planar-mech", planar_mech::VERSION),
-        ("vehicle", vehicle::VERSION),
+        ("geardyn-core", gear_core::VERSION),
+        ("geardyn-friction", gear_friction::VERSION),
+        ("geardyn-elasticity", gear_elasticity::VERSION),
+        ("geardyn-forcing", gear_forcing::VERSION),
+        ("geardyn-planar", planar_mech::VERSION),
+        ("geardyn-vehicle", vehicle::VERSION),
         ("gearsim", env!("CARGO_PKG_VERSION")),
     ]
     .into_iter()

@@ -86,7 +86,11 @@ impl MeshConfiguration {
         &self,
         unit: TvdUnit,
         mesh: &str,
-    ) -> (&(dyn FrictionLaw + 'static), &(dyn StiffnessLaw + 'static), f64) {
+    ) -> (
+        &(dyn FrictionLaw + 'static),
+        &(dyn StiffnessLaw + 'static),
+        f64,
+    ) {
         let layers = [self.meshes.get(mesh), self.units.get(&unit)];
         let friction = layers
             .iter()
