@@ -72,7 +72,7 @@ pub fn execute(cli: Cli) -> ExitCode {
             ..
         } => sweep::sweep(&study, &out, shard.as_deref(), quick),
         Command::Sweep { .. } => Err(GearsimError::Result(
-            "gearsim sweep: give a study file, or `merge DIR… --out DIR`".to_string(),
+            "sweep: give a study file, or `merge DIR… --out DIR`".to_string(),
         )),
         Command::Plot {
             result,
