@@ -69,11 +69,50 @@ pub struct CarFigure {
     pub quantity: Quantity,
     /// The title (the paper's caption, shortened).
     pub title: &'static str,
-    /// A second panel with the last `close_up` seconds, if any.
-    pub close_up: Option<f64>,
+    /// Start of the first panel's time axis, s (after the start-up transient where it would
+    /// set the scale).
+    pub start: f64,
+    /// A second panel zoomed into a time window, if any.
+    pub close_up: Option<CloseUp>,
+    /// A third panel with the order spectrum of the last 2 s (eccentricity figures).
+    pub spectrum: bool,
     /// Where the (first) panel's legend sits: the corner its lines leave clear.
     pub legend: LegendPosition,
 }
+
+/// A zoomed panel: a time window, optionally a clipped value range, its title and legend.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CloseUp {
+    /// Window start, s; negative: that many seconds before the end.
+    pub from: f64,
+    /// Window end, s; `None`: the end of the run.
+    pub to: Option<f64>,
+    /// The value range shown (lines leaving it are clipped), if not the data's.
+    pub range: Option<(f64, f64)>,
+    /// The panel's title.
+    pub title: &'static str,
+    /// Where its legend sits.
+    pub legend: LegendPosition,
+}
+
+/// The close-up of the differential-motor speed at the T_d reversal at 4 s: the backlash
+/// runs' spikes (to −14 rad/s) clipped, so that *Fixed eta*'s response shows.
+const T_D_STEP: CloseUp = CloseUp {
+    from: 3.99,
+    to: Some(4.05),
+    range: Some((-1.5, 1.0)),
+    title: "close-up at the T_d reversal (4 s), spikes clipped",
+    legend: LegendPosition::LowerRight,
+};
+
+/// The last 0.25 s (the eccentricity's ripple at speed).
+const LAST_QUARTER_SECOND: CloseUp = CloseUp {
+    from: -0.25,
+    to: None,
+    range: None,
+    title: "close-up: the last 0.25 s",
+    legend: LegendPosition::LowerRight,
+};
 
 /// Fig. 11: wheel torque, nominal driveshafts.
 pub const FIG11: CarFigure = CarFigure {
@@ -81,7 +120,9 @@ pub const FIG11: CarFigure = CarFigure {
     scenario: "nominal_driveshafts",
     quantity: Quantity::WheelTorque,
     title: "Fig. 11: right wheel torque, nominal driveshafts",
+    start: 0.0,
     close_up: None,
+    spectrum: false,
     legend: LegendPosition::LowerRight,
 };
 /// Fig. 12: differential motor speed, nominal driveshafts.
@@ -90,7 +131,9 @@ pub const FIG12: CarFigure = CarFigure {
     scenario: "nominal_driveshafts",
     quantity: Quantity::DiffMotorSpeed,
     title: "Fig. 12: differential motor speed, nominal driveshafts",
-    close_up: None,
+    start: 0.0,
+    close_up: Some(T_D_STEP),
+    spectrum: false,
     legend: LegendPosition::LowerRight,
 };
 /// Fig. 13: wheel torque, stiff driveshafts.
@@ -99,7 +142,9 @@ pub const FIG13: CarFigure = CarFigure {
     scenario: "stiff_driveshafts",
     quantity: Quantity::WheelTorque,
     title: "Fig. 13: right wheel torque, driveshafts 10x stiffer and damped",
+    start: 0.0,
     close_up: None,
+    spectrum: false,
     legend: LegendPosition::LowerRight,
 };
 /// Fig. 14: differential motor speed, stiff driveshafts.
@@ -108,7 +153,9 @@ pub const FIG14: CarFigure = CarFigure {
     scenario: "stiff_driveshafts",
     quantity: Quantity::DiffMotorSpeed,
     title: "Fig. 14: differential motor speed, driveshafts 10x stiffer and damped",
-    close_up: None,
+    start: 0.0,
+    close_up: Some(T_D_STEP),
+    spectrum: false,
     legend: LegendPosition::LowerRight,
 };
 /// Fig. 15: wheel torque with and without eccentricity.
@@ -117,7 +164,9 @@ pub const FIG15: CarFigure = CarFigure {
     scenario: "eccentricity",
     quantity: Quantity::WheelTorque,
     title: "Fig. 15: right wheel torque, 10 µm eccentricity on the first spur stage",
-    close_up: Some(0.25),
+    start: 1.0,
+    close_up: Some(LAST_QUARTER_SECOND),
+    spectrum: true,
     legend: LegendPosition::LowerRight,
 };
 /// Fig. 16: differential motor speed with and without eccentricity.
@@ -126,7 +175,9 @@ pub const FIG16: CarFigure = CarFigure {
     scenario: "eccentricity",
     quantity: Quantity::DiffMotorSpeed,
     title: "Fig. 16: differential motor speed, 10 µm eccentricity on the first spur stage",
-    close_up: Some(0.25),
+    start: 1.0,
+    close_up: Some(LAST_QUARTER_SECOND),
+    spectrum: false,
     legend: LegendPosition::UpperRight,
 };
 
@@ -140,7 +191,15 @@ pub const STICK_SLIP_STUDY: CarFigure = CarFigure {
     scenario: "stick_slip_study",
     quantity: Quantity::WheelTorque,
     title: "Study: right wheel torque with a Stribeck tooth friction (not a paper figure)",
-    close_up: Some(1.0),
+    start: 0.0,
+    close_up: Some(CloseUp {
+        from: -1.0,
+        to: None,
+        range: None,
+        title: "close-up: the last second",
+        legend: LegendPosition::OutsideRight,
+    }),
+    spectrum: false,
     legend: LegendPosition::LowerRight,
 };
 
@@ -181,17 +240,35 @@ impl CarFigure {
         let runs = scenario_runs(self.scenario, args.quick)?;
         let end = runs.end_time;
         let mut table = Run::default();
+        let start = if end > self.start { self.start } else { 0.0 };
         let mut panel = Panel::new(
-            Axis::new("time", "s").with_range(0.0, end),
+            Axis::new("time", "s").with_range(start, end),
             self.quantity.axis(),
         )
         .with_legend(self.legend);
-        let mut close_up = self.close_up.map(|width| {
-            Panel::new(
-                Axis::new("time", "s").with_range((end - width).max(0.0), end),
-                self.quantity.axis(),
-            )
-            .with_title("close-up")
+        // A close-up outside a shortened (`--quick`) run is left out.
+        let window = self
+            .close_up
+            .map(|c| {
+                let from = if c.from < 0.0 { end + c.from } else { c.from };
+                (from.clamp(0.0, end), c.to.unwrap_or(end).min(end))
+            })
+            .filter(|(from, to)| from < to);
+        let mut close_up = self.close_up.zip(window).map(|(c, (from, to))| {
+            let values = match c.range {
+                Some((low, high)) => self.quantity.axis().with_range(low, high),
+                None => self.quantity.axis(),
+            };
+            Panel::new(Axis::new("time", "s").with_range(from, to), values)
+                .with_title(c.title)
+                .with_legend(c.legend)
+        });
+        let mut spectrum = self.spectrum.then(|| {
+            let unit = self.quantity.unit().replace('.', "·");
+            let amplitude = Axis::new("order amplitude", &unit);
+            Panel::new(Axis::new("order of the main motor shaft", "1"), amplitude)
+                .with_title("order spectrum, last 2 s")
+                .with_legend(LegendPosition::UpperRight)
         });
         for r in &runs.runs {
             let u = uniform(&r.run, self.quantity.channel(), end)?;
@@ -199,12 +276,30 @@ impl CarFigure {
                 table.time = (0..u.values.len()).map(|k| u.time(k)).collect();
             }
             let points = u.points();
-            panel = panel.with_series(Series::new(&r.label, points.clone()));
-            close_up = close_up.map(|p| {
-                let from = end - self.close_up.unwrap_or(end);
-                let near: Vec<_> = points.iter().copied().filter(|(t, _)| *t >= from).collect();
-                p.with_series(Series::new(&r.label, near))
-            });
+            let after: Vec<_> = points
+                .iter()
+                .copied()
+                .filter(|(t, _)| *t >= start)
+                .collect();
+            panel = panel.with_series(Series::new(&r.label, after));
+            if let (Some(p), Some((from, to))) = (close_up.take(), window) {
+                let near: Vec<_> = points
+                    .iter()
+                    .copied()
+                    .filter(|(t, _)| (from..=to).contains(t))
+                    .collect();
+                close_up = Some(p.with_series(Series::new(&r.label, near)));
+            }
+            if let Some(p) = spectrum.take() {
+                let angle = uniform(&r.run, "main_motor.w", end)?.integral();
+                let orders: Vec<(f64, f64)> = (1..=120)
+                    .map(|k| {
+                        let n = 0.025 * f64::from(k);
+                        (n, order_amplitude(&u, &angle, n, end - 2.0, end))
+                    })
+                    .collect();
+                spectrum = Some(p.with_series(Series::new(&r.label, orders)));
+            }
             table.add_channel(
                 &column(&r.label, self.quantity),
                 self.quantity.unit(),
@@ -219,8 +314,12 @@ impl CarFigure {
             .collect();
         table.write_csv_channels(&args.out.join(format!("{}.csv", self.name)), &columns)?;
         let mut figure = Figure::new(self.title, panel);
-        if let Some(p) = close_up {
-            figure = figure.with_panel(p).with_size(1200, 1000);
+        let panels = usize::from(close_up.is_some()) + usize::from(spectrum.is_some());
+        for p in close_up.into_iter().chain(spectrum) {
+            figure = figure.with_panel(p);
+        }
+        if panels > 0 {
+            figure = figure.with_size(1200, 600 + 400 * panels as u32);
         }
         draw(&figure, &args.out, self.name)?;
         for line in measure_lines(self, &runs)? {
