@@ -83,13 +83,15 @@ fn every_car_figure_quick_writes_png_svg_and_csv_with_a_column_per_run() {
 fn fixed_eta_splits_the_wheel_torques_by_k_tv_times_the_differential_torque() {
     let s = scenario("nominal_driveshafts");
     assert_eq!(s.runs[0].label, "Fixed eta");
-    let run = &simulate_all(&s.runs[..1], Some(4.0)).unwrap()[0].run;
+    let car = &simulate_all(&s.runs[..1], Some(4.0)).unwrap()[0];
+    let (run, t_d) = (&car.run, car.diff_motor.value(3.5));
+    assert_eq!(t_d, 5.0, "the maneuver's first T_d step");
     let (right, left) = (
         uniform(run, "driveshaft_rr.tau", 4.0).unwrap(),
         uniform(run, "driveshaft_rl.tau", 4.0).unwrap(),
     );
     let before = right.mean(1.5, 2.0) - left.mean(1.5, 2.0);
-    let split = (right.mean(3.0, 4.0) - left.mean(3.0, 4.0)) / 5.0;
+    let split = (right.mean(3.0, 4.0) - left.mean(3.0, 4.0)) / t_d;
     let k_tv = ideal::amplification(&TvdParameters::shipped().unwrap());
     println!("T_rr − T_rl: {before:.4} N·m before, {split:.4} × T_d with it (k_TV {k_tv})");
     assert!(before.abs() < 0.1, "{before}");

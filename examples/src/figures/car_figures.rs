@@ -329,6 +329,11 @@ impl CarFigure {
     }
 }
 
+/// Window of the torque split (T_rr − T_rl) / T_d: T_d constant (its first step) from here…
+pub const SPLIT_FROM: f64 = 2.5;
+/// … to here, s.
+pub const SPLIT_TO: f64 = 4.0;
+
 /// Window of the oscillation measures: from 2 s (the differential motor starts) to the end.
 pub const MEASURE_FROM: f64 = 2.0;
 /// Moving-mean window of the oscillation measure, s.
@@ -336,11 +341,12 @@ pub const MOVING_MEAN: f64 = 0.2;
 
 /// The figure's measures, one line per run: wall time, real-time factor and solver work, then
 /// - wheel torque: the oscillation (standard deviation about the 0.2 s moving mean, 2 s to the
-///   end) and the torque split T_rr − T_rl per differential-motor torque (2.5–4 s, T_d = 5 N·m;
-///   the ideal drive gives k_TV = 2.85);
+///   end) and the torque split T_rr − T_rl per differential-motor torque (2.5–4 s, T_d from the
+///   run's model file; the ideal drive gives k_TV = 2.85);
 /// - differential motor speed: the peak acceleration (2 s to the end);
 /// - eccentricity runs: the wheel-torque order amplitudes of the first stage's pinion (order 1
-///   of the main motor shaft) and wheel (order 17/51) over the last 2 s.
+///   of the main motor shaft) and wheel (order z1/z2 of the model's first stage) over the last
+///   2 s.
 ///
 /// Runs shorter than 3 s (`--quick`) report the work only.
 pub fn measure_lines(
@@ -365,7 +371,9 @@ pub fn measure_lines(
             match figure.quantity {
                 Quantity::WheelTorque => {
                     let left = uniform(&r.run, "driveshaft_rl.tau", end)?;
-                    let split = (q.mean(2.5, 4.0) - left.mean(2.5, 4.0)) / 5.0;
+                    let t_d = r.diff_motor.value(0.5 * (SPLIT_FROM + SPLIT_TO));
+                    let split =
+                        (q.mean(SPLIT_FROM, SPLIT_TO) - left.mean(SPLIT_FROM, SPLIT_TO)) / t_d;
                     line += &format!(
                         "; oscillation {:.3} N·m, split/T_d {split:.3}",
                         q.oscillation(MOVING_MEAN, MEASURE_FROM, end)
@@ -381,11 +389,12 @@ pub fn measure_lines(
             if figure.scenario == "eccentricity" {
                 let torque = uniform(&r.run, Quantity::WheelTorque.channel(), end)?;
                 let angle = uniform(&r.run, "main_motor.w", end)?.integral();
+                let (z1, z2) = r.first_stage;
                 let (from, to) = (end - 2.0, end);
                 line += &format!(
                     "; order 1: {:.4} N·m, order 1/3: {:.4} N·m, high-speed oscillation {:.3} N·m",
                     order_amplitude(&torque, &angle, 1.0, from, to),
-                    order_amplitude(&torque, &angle, 17.0 / 51.0, from, to),
+                    order_amplitude(&torque, &angle, f64::from(z1) / f64::from(z2), from, to),
                     torque.oscillation(MOVING_MEAN, from, to)
                 );
             }

@@ -11,8 +11,8 @@ use std::collections::HashMap;
 use std::sync::{Arc, Mutex, OnceLock};
 use std::time::Instant;
 
-use gearsim::model::LoadedModel;
-use planar_mech::{Run, Statistics};
+use gearsim::model::{ComponentSpec, LoadedModel};
+use planar_mech::{Run, Signal, Statistics};
 
 use crate::model_files;
 
@@ -135,6 +135,27 @@ pub struct CarRun {
     pub run: Run,
     /// Wall time of the simulation, s.
     pub wall: f64,
+    /// The differential motor's reference torque T_d(t), N·m, from the model file.
+    pub diff_motor: Signal,
+    /// Teeth (z1, z2) of the drive's first spur stage, from the model's resolved drive
+    /// parameters.
+    pub first_stage: (u32, u32),
+}
+
+/// The car's T_d signal and first spur stage of a model file's `tvd_car` component.
+fn car_data(file: &LoadedModel) -> Result<(Signal, (u32, u32)), String> {
+    let resolved = file.resolved().map_err(|e| e.to_string())?;
+    let car = resolved.components.iter().find_map(|c| match c {
+        ComponentSpec::TvdCar(car) => Some(car),
+        _ => None,
+    });
+    let car = car.ok_or("the model file has no tvd_car component")?;
+    let teeth = &car.drive["spur_train"]["teeth"];
+    let tooth = |i: usize| teeth[i].as_u64().and_then(|z| u32::try_from(z).ok());
+    let stage = tooth(0)
+        .zip(tooth(1))
+        .ok_or("no spur_train.teeth in the drive")?;
+    Ok((car.run.diff_motor.clone(), stage))
 }
 
 /// All runs of one scenario.
@@ -234,12 +255,15 @@ pub fn simulate_all(
                     if let Some(end) = end {
                         file.model.simulation.end_time = end;
                     }
+                    let (diff_motor, first_stage) = car_data(&file).map_err(|e| fail(&e))?;
                     let started = Instant::now();
                     let run = file.run().map_err(|e| fail(&e))?;
                     Ok(CarRun {
                         label: r.label.to_string(),
                         run,
                         wall: started.elapsed().as_secs_f64(),
+                        diff_motor,
+                        first_stage,
                     })
                 })
             })
