@@ -11,6 +11,7 @@ pub mod figures;
 pub mod model_files;
 pub mod models;
 pub mod reference;
+pub mod registry;
 
 // Name the law crates once so their registrations (typetag, catalogue) are linked.
 use gear_elasticity as _;

@@ -1,5 +1,5 @@
 //! Runs the MSL Backlash example (see `examples::models::backlash`).
 
 fn main() -> std::process::ExitCode {
-    examples::cli::example_main("backlash", examples::models::backlash::run)
+    examples::registry::main("backlash")
 }

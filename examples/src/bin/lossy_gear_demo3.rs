@@ -1,5 +1,5 @@
 //! Runs the MSL LossyGearDemo3 example (see `examples::models::lossy_gear`).
 
 fn main() -> std::process::ExitCode {
-    examples::cli::example_main("lossy_gear_demo3", examples::models::lossy_gear::run_demo3)
+    examples::registry::main("lossy_gear_demo3")
 }

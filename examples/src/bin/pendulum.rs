@@ -1,5 +1,5 @@
 //! Runs the `pendulum` example (see `examples::models::pendulum`).
 
 fn main() -> std::process::ExitCode {
-    examples::cli::example_main("pendulum", examples::models::pendulum::run)
+    examples::registry::main("pendulum")
 }
