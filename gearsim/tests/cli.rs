@@ -390,3 +390,40 @@ fn an_unknown_output_channel_is_named() {
     let err = bad("channel.json", &text, 21, "output.channels[3]");
     assert!(err.contains("no channel `mesh.loss`"), "{err}");
 }
+
+#[test]
+fn special_files_and_huge_results_are_refused_before_any_work() {
+    let started = std::time::Instant::now();
+    // A device that never ends, with a model's extension.
+    let dir = temp_dir("special");
+    let zero = dir.join("zero.json");
+    let _ = std::fs::remove_file(&zero);
+    std::os::unix::fs::symlink("/dev/zero", &zero).unwrap();
+    let o = gearsim(&[
+        "run",
+        zero.to_str().unwrap(),
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(stderr(&o).contains("not a regular file"), "{}", stderr(&o));
+    // A file larger than the limit.
+    let big = dir.join("big.json");
+    std::fs::write(
+        &big,
+        vec![b' '; (gearsim::source::MAX_FILE_SIZE + 1) as usize],
+    )
+    .unwrap();
+    let o = gearsim(&["run", big.to_str().unwrap(), "--out", dir.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(
+        stderr(&o).contains("larger than the limit of 16 MiB"),
+        "{}",
+        stderr(&o)
+    );
+    // An output grid of 5e10 rows.
+    let text = SPUR_PAIR.replace(r#""output_interval": 1e-3"#, r#""output_interval": 1e-12"#);
+    let err = bad("grid.json", &text, 20, "simulation.output_interval");
+    assert!(err.contains("exceeds the budget"), "{err}");
+    assert!(started.elapsed().as_secs_f64() < 5.0);
+}

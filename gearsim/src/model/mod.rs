@@ -34,6 +34,10 @@ pub use simulation::SimulationSpec;
 use crate::error::GearsimError;
 use crate::source::{FieldPath, Format, Source};
 
+/// The largest result a run may record, values (time and channels over all rows: 2 GB of
+/// f64).
+pub const MAX_RESULT_VALUES: usize = 1 << 28;
+
 /// Which channels a run keeps.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -161,19 +165,41 @@ impl LoadedModel {
     }
 
     /// Builds and simulates the model; the run keeps the channels `output.channels` names
-    /// (all when empty).
+    /// (all when empty). A result larger than [`MAX_RESULT_VALUES`] values is refused before
+    /// the run starts.
     pub fn run(&self) -> Result<Run, GearsimError> {
         let model = self.build()?;
         let channels = &self.model.output.channels;
         let known: Vec<String> = model.channels().into_iter().map(|(n, _)| n).collect();
+        let options = self.model.simulation.resolve();
+        let rows = options.end_time / options.output_interval + 1.0;
+        let columns = if channels.is_empty() {
+            known.len()
+        } else {
+            channels.len()
+        };
+        let values = rows * (columns + 1) as f64;
+        if values > MAX_RESULT_VALUES as f64 {
+            let path = FieldPath::root().key("simulation").key("output_interval");
+            return Err(self.error(
+                &path,
+                format!(
+                    "the output grid of {rows:.3e} rows × {} columns ({:.1} GB) exceeds the budget \
+                     of {MAX_RESULT_VALUES} values ({:.1} GB): raise `output_interval`, shorten \
+                     `end_time` or select `output.channels`",
+                    columns + 1,
+                    values * 8e-9,
+                    MAX_RESULT_VALUES as f64 * 8e-9
+                ),
+            ));
+        }
         for (i, c) in channels.iter().enumerate() {
             if !known.contains(c) {
                 let path = FieldPath::root().key("output").key("channels").index(i);
                 return Err(self.error(&path, format!("the model has no channel `{c}`")));
             }
         }
-        let run = simulate(model, &self.model.simulation.resolve())
-            .map_err(|e| GearsimError::Simulation(e.to_string()))?;
+        let run = simulate(model, &options).map_err(|e| GearsimError::Simulation(e.to_string()))?;
         if channels.is_empty() {
             Ok(run)
         } else {

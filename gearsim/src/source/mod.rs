@@ -7,6 +7,7 @@ mod path;
 pub mod tagged;
 mod toml_locate;
 
+use std::io::Read;
 use std::path::Path;
 
 use serde::de::DeserializeOwned;
@@ -14,6 +15,10 @@ use serde::de::DeserializeOwned;
 pub use path::{FieldPath, Segment};
 
 use crate::error::{FileError, GearsimError};
+
+/// The largest model or study file read, bytes (16 MiB: a model of thousands of meshes is a
+/// few MiB).
+pub const MAX_FILE_SIZE: u64 = 16 << 20;
 
 /// The syntax of a file.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -57,15 +62,36 @@ impl Source {
         }
     }
 
-    /// Reads a file; its format comes from the extension (`.json` or `.toml`).
+    /// Reads a file; its format comes from the extension (`.json` or `.toml`). Only a regular
+    /// file of at most [`MAX_FILE_SIZE`] bytes is read (a device or a pipe could block or never
+    /// end).
     pub fn read(path: &Path) -> Result<Self, GearsimError> {
         let format = Format::of(path).ok_or_else(|| GearsimError::UnknownFormat {
             file: path.to_path_buf(),
         })?;
-        let text = std::fs::read_to_string(path).map_err(|source| GearsimError::Read {
+        let refuse = |why: String| GearsimError::Read {
+            file: path.to_path_buf(),
+            source: std::io::Error::new(std::io::ErrorKind::InvalidInput, why),
+        };
+        let read = |source| GearsimError::Read {
             file: path.to_path_buf(),
             source,
-        })?;
+        };
+        let meta = std::fs::metadata(path).map_err(read)?;
+        if !meta.is_file() {
+            return Err(refuse("not a regular file".to_string()));
+        }
+        let mut bytes = vec![];
+        std::fs::File::open(path)
+            .and_then(|f| f.take(MAX_FILE_SIZE + 1).read_to_end(&mut bytes))
+            .map_err(read)?;
+        if bytes.len() as u64 > MAX_FILE_SIZE {
+            return Err(refuse(format!(
+                "larger than the limit of {} MiB for a model or study file",
+                MAX_FILE_SIZE >> 20
+            )));
+        }
+        let text = String::from_utf8(bytes).map_err(|e| refuse(format!("not UTF-8 text: {e}")))?;
         Ok(Self::new(&path.display().to_string(), &text, format))
     }
 
