@@ -449,6 +449,9 @@ mod tests {
         };
         assert!((value(osc, &r) / (3.0 / 2f64.sqrt()) - 1.0).abs() < 3e-3);
         assert_eq!(value(Measure::WallTime, &r), 0.5);
+        let mut stepped = r.clone();
+        stepped.statistics.steps = 1234;
+        assert_eq!(value(Measure::Steps, &stepped), 1234.0);
     }
 
     #[test]
