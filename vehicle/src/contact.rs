@@ -34,7 +34,7 @@ impl ContactState {
     }
 }
 
-/// Evaluates a contact (PlanarMechanics wheel joints, physics.md §6.1): with e₀ the rolling
+/// Evaluates a contact (PlanarMechanics 2.0 `VehicleComponents.Wheels` wheel joints): with e₀ the rolling
 /// direction `direction` (unit, hub frame) turned by the hub angle and v the hub velocity,
 /// v_long = v·e₀, v_lat = v·e₀⊥ (e₀⊥ = e₀ turned by +90°), v_sx = v_long − r ω, v_sy = v_lat;
 /// the law gives F_long, F_lat at normal load `normal_load` (clamped at ≥ 0); the hub gets

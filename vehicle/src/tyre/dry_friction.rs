@@ -9,7 +9,7 @@ use crate::check::positive;
 use crate::error::VehicleError;
 
 /// Dry friction of a stiff wheel without a tyre (PlanarMechanics
-/// `VehicleComponents.Wheels.DryFrictionWheelJoint`, DLR 2010; physics.md §6.1):
+/// `VehicleComponents.Wheels.DryFrictionWheelJoint`, DLR 2010):
 ///
 /// F = F_N · S3(v_Adh, v_Sl, μ_A, μ_S, v_slip),  v_slip = √(v_sx² + v_sy²) + 10⁻⁴ m/s,
 /// F_long = −F v_sx / v_slip,  F_lat = −F v_sy / v_slip,

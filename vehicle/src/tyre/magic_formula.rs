@@ -59,7 +59,7 @@ impl MagicFormulaShape {
     }
 }
 
-/// Pacejka's Magic Formula (Pacejka & Bakker 1992; physics.md §6.2) with combined slip by the
+/// Pacejka's Magic Formula (Pacejka & Bakker 1992) with combined slip by the
 /// normalised slip vector:
 ///
 /// V = max(|r ω|, |v_long|, v_min),  σ_x = v_sx / V,  σ_y = v_sy / V,  σ = √(σ_x² + σ_y²),
@@ -72,7 +72,7 @@ impl MagicFormulaShape {
 /// held at v_min (m/s), which makes the law a finite linear damper F = −B C D F_N v_s / v_min
 /// at standstill. Units: velocities m/s, F_N and forces N; B, C, D, E dimensionless.
 /// Default: the commonly tabulated dry-tarmac set B = 10, C = 1.9, D = 1, E = 0.97 in both
-/// directions (a textbook set, physics.md §6.2, tagged "K": not verified against a measured tyre),
+/// directions (a textbook set, not verified against a measured tyre),
 /// v_min = 0.5 m/s.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]

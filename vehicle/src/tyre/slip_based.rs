@@ -10,8 +10,7 @@ use crate::check::positive;
 use crate::error::VehicleError;
 
 /// Slip-based friction of a rubber tyre (PlanarMechanics
-/// `VehicleComponents.Wheels.SlipBasedWheelJoint`, DLR 2010, after Zimmer & Otter 2010;
-/// physics.md §6.1):
+/// `VehicleComponents.Wheels.SlipBasedWheelJoint`, DLR 2010, after Zimmer & Otter 2010):
 ///
 /// v_Adh = max(s_Adh·|r ω|, v_Adh,min),  v_Sl = max(s_Sl·|r ω|, v_Sl,min),
 /// F = F_N · S3(v_Adh, v_Sl, μ_A, μ_S, v_slip),  v_slip = √(v_sx² + v_sy²) + 10⁻⁴ m/s,

@@ -1,5 +1,5 @@
 //! The S-shaped transition and the point-symmetric triple-S friction curve of PlanarMechanics
-//! (`Utilities.Functions.limitBySform`, `limitByStriple`; physics.md §6.1).
+//! (`Utilities.Functions.limitBySform`, `limitByStriple` of PlanarMechanics 2.0).
 
 /// S-shaped transition from (x₀, y₀) to (x₁, y₁): with ξ = (x − (x₀ + x₁)/2)·2/(x₁ − x₀),
 /// s = −½ξ³ + 3/2 ξ on [−1, 1] (±1 outside) and y = s (y₁ − y₀)/2 + (y₁ + y₀)/2. C¹, with
