@@ -17,7 +17,8 @@ use plotters::style::text_anchor::{HPos, Pos, VPos};
 use super::font::{ensure_registered, FAMILY};
 use super::render::{
     check_stem, draw_outside_legend, outside_legend_height, outside_legend_width,
-    write_png_and_svg, Picture, Sample, CROSS_COLOUR, LEGEND_BORDER, LEGEND_GAP,
+    without_trailing_zeros, write_png_and_svg, Picture, Sample, CROSS_COLOUR, LEGEND_BORDER,
+    LEGEND_GAP,
 };
 use super::style::{LineStyle, PALETTE};
 
@@ -202,17 +203,7 @@ fn significant(value: f64) -> String {
         return format!("{rounded:.2e}");
     }
     let decimals = (2.0 - magnitude).max(0.0) as usize;
-    let s = format!("{rounded:.decimals$}");
-    let s = if s.contains('.') {
-        s.trim_end_matches('0').trim_end_matches('.').to_string()
-    } else {
-        s
-    };
-    if s == "-0" {
-        "0".into()
-    } else {
-        s
-    }
+    without_trailing_zeros(format!("{rounded:.decimals$}"))
 }
 
 /// The continuous colour scale of a map coloured by value.

@@ -351,13 +351,8 @@ where
     Ok(())
 }
 
-/// A tick label with as few decimals as the axis span needs (no trailing zeros).
-fn tick(value: f64, span: f64) -> String {
-    if span > 0.0 && !(1e-3..1e7).contains(&span) {
-        return format!("{value:.2e}");
-    }
-    let decimals = (2.0 - (span / 10.0).log10().floor()).clamp(0.0, 9.0) as usize;
-    let s = format!("{value:.decimals$}");
+/// `s` (a formatted number) without trailing decimal zeros and without a negative zero.
+pub(super) fn without_trailing_zeros(s: String) -> String {
     let s = if s.contains('.') {
         s.trim_end_matches('0').trim_end_matches('.').to_string()
     } else {
@@ -368,6 +363,15 @@ fn tick(value: f64, span: f64) -> String {
     } else {
         s
     }
+}
+
+/// A tick label with as few decimals as the axis span needs (no trailing zeros).
+fn tick(value: f64, span: f64) -> String {
+    if span > 0.0 && !(1e-3..1e7).contains(&span) {
+        return format!("{value:.2e}");
+    }
+    let decimals = (2.0 - (span / 10.0).log10().floor()).clamp(0.0, 9.0) as usize;
+    without_trailing_zeros(format!("{value:.decimals$}"))
 }
 
 fn draw_panel<DB: DrawingBackend>(
