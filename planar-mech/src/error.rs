@@ -221,4 +221,12 @@ pub enum SimulationError {
         /// End of the window, s.
         to: f64,
     },
+    /// The run's monitor stopped it (a wall-clock limit, an interrupt).
+    #[error("stopped at t = {time} s: {reason}")]
+    Stopped {
+        /// Simulation time reached, s.
+        time: f64,
+        /// Why the monitor stopped the run.
+        reason: String,
+    },
 }

@@ -66,7 +66,7 @@ pub use error::{ElementError, ModelError, NonFinite, SimulationError, SolverCont
 pub use model::{Model, ModelBuilder};
 pub use run::{Event, Run, Statistics};
 pub use signal::Signal;
-pub use simulation::{simulate, Method, SimulationOptions};
+pub use simulation::{simulate, simulate_with, Control, Method, SimulationOptions};
 pub use system::Dynamics;
 pub use tree::{Anchor, BodyTable, FrameState, Kinematics};
 

@@ -103,8 +103,28 @@ impl SimulationOptions {
     }
 }
 
+/// What a run's monitor tells the simulation after each accepted step.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Control {
+    /// Go on.
+    Continue,
+    /// Stop now with [`SimulationError::Stopped`] and this reason.
+    Stop(String),
+}
+
 /// Simulates `model` from t = 0 to `options.end_time`.
 pub fn simulate(model: Model, options: &SimulationOptions) -> Result<Run, SimulationError> {
+    simulate_with(model, options, &mut |_| Control::Continue)
+}
+
+/// Simulates `model` like [`simulate`], calling `monitor` with the time reached after every
+/// accepted step: it can show progress, or stop the run (a wall-clock limit, an interrupt) by
+/// returning [`Control::Stop`].
+pub fn simulate_with(
+    model: Model,
+    options: &SimulationOptions,
+    monitor: &mut dyn FnMut(f64) -> Control,
+) -> Result<Run, SimulationError> {
     options.validate()?;
     let system = RefCell::new(Dynamics::new(model));
     let (n, x0, roots) = {
@@ -152,12 +172,14 @@ pub fn simulate(model: Model, options: &SimulationOptions) -> Result<Run, Simula
             &system,
             options,
             recorder,
+            monitor,
         ),
         Method::TrBdf2 => drive(
             problem.tr_bdf2::<NalgebraLU<f64>>().map_err(solver_error)?,
             &system,
             options,
             recorder,
+            monitor,
         ),
         Method::Esdirk34 => drive(
             problem
@@ -166,6 +188,7 @@ pub fn simulate(model: Model, options: &SimulationOptions) -> Result<Run, Simula
             &system,
             options,
             recorder,
+            monitor,
         ),
     }
 }
@@ -176,6 +199,7 @@ fn drive<'a, Eqn, S>(
     system: &RefCell<Dynamics>,
     options: &SimulationOptions,
     mut recorder: Recorder,
+    monitor: &mut dyn FnMut(f64) -> Control,
 ) -> Result<Run, SimulationError>
 where
     Eqn: OdeEquations<T = f64, V = State> + 'a,
@@ -239,6 +263,12 @@ where
             })?;
             // An accepted step: a non-finite wrench on the way was recovered from.
             system.borrow_mut().non_finite = None;
+            if let Control::Stop(reason) = monitor(solver.state().t) {
+                return Err(SimulationError::Stopped {
+                    time: solver.state().t,
+                    reason,
+                });
+            }
             if let Some(f) = system.borrow_mut().failure.take() {
                 return Err(SimulationError::Element {
                     time: f.time,

@@ -1,13 +1,13 @@
 //! A solver failure names its time and cause, the last event, the modes of the switching
-//! elements and the element whose force went non-finite.
+//! elements and the element whose force went non-finite; a monitor can stop a run.
 
 mod common;
 
 use common::*;
 use gear_core::{FrictionLaw, GearError, MeshState};
 use planar_mech::{
-    simulate, AppliedTorque, GearMesh, ModelBuilder, Signal, SimulationError, SimulationOptions,
-    SolverContext,
+    simulate, simulate_with, AppliedTorque, Control, GearMesh, ModelBuilder, Signal,
+    SimulationError, SimulationOptions, SolverContext,
 };
 use serde::{Deserialize, Serialize};
 
@@ -86,4 +86,47 @@ fn a_solver_failure_names_the_non_finite_element_the_last_event_and_the_modes() 
         text.contains("element `mesh` (forward) gave a non-finite force or torque"),
         "{text}"
     );
+}
+
+#[test]
+fn a_monitor_sees_time_advance_and_stops_the_run_where_it_says() {
+    let p = pair(20, 40, false);
+    let [a, b] = spur_bodies(p.nominal_centre_distance, 1e-3, 4e-3);
+    let law = Box::new(NanAbove {
+        speed: f64::INFINITY,
+    });
+    let mut m = ModelBuilder::new();
+    m.body(a)
+        .body(b)
+        .element(GearMesh::new(
+            "mesh",
+            "a",
+            "b",
+            lossy_contact(p, law, 1e8, 2e3),
+        ))
+        .element(AppliedTorque::new("drive", "a", Signal::constant(1.0)));
+    let mut seen = vec![];
+    let err = simulate_with(
+        m.build().unwrap(),
+        &SimulationOptions::new(1.0, 1e-3),
+        &mut |t| {
+            seen.push(t);
+            if t > 0.01 {
+                Control::Stop("enough".into())
+            } else {
+                Control::Continue
+            }
+        },
+    )
+    .unwrap_err();
+    let SimulationError::Stopped { time, reason } = &err else {
+        panic!("a stopped run expected: {err}");
+    };
+    assert_eq!(reason, "enough");
+    assert!(*time > 0.01 && *time < 0.1, "{time}");
+    assert!(
+        seen.windows(2).all(|w| w[1] >= w[0]),
+        "time never goes back"
+    );
+    assert_eq!(seen.last(), Some(time));
 }

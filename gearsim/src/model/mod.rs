@@ -24,7 +24,7 @@ pub mod simulation;
 
 use std::path::Path;
 
-use planar_mech::{simulate, BodySpec, Model, ModelBuilder, ModelError, Run};
+use planar_mech::{simulate_with, BodySpec, Control, Model, ModelBuilder, ModelError, Run};
 use serde::{Deserialize, Serialize};
 
 pub use component::ComponentSpec;
@@ -168,6 +168,12 @@ impl LoadedModel {
     /// (all when empty). A result larger than [`MAX_RESULT_VALUES`] values is refused before
     /// the run starts.
     pub fn run(&self) -> Result<Run, GearsimError> {
+        self.run_with(&mut |_| Control::Continue)
+    }
+
+    /// [`LoadedModel::run`] with a monitor called after every accepted step with the time
+    /// reached (progress, a wall-clock limit, an interrupt: see [`planar_mech::simulate_with`]).
+    pub fn run_with(&self, monitor: &mut dyn FnMut(f64) -> Control) -> Result<Run, GearsimError> {
         let model = self.build()?;
         let channels = &self.model.output.channels;
         let known: Vec<String> = model.channels().into_iter().map(|(n, _)| n).collect();
@@ -199,7 +205,8 @@ impl LoadedModel {
                 return Err(self.error(&path, format!("the model has no channel `{c}`")));
             }
         }
-        let run = simulate(model, &options).map_err(|e| GearsimError::Simulation(e.to_string()))?;
+        let run = simulate_with(model, &options, monitor)
+            .map_err(|e| GearsimError::Simulation(e.to_string()))?;
         if channels.is_empty() {
             Ok(run)
         } else {
