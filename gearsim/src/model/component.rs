@@ -19,7 +19,7 @@ use vehicle::{Maneuver, Vehicle, VehicleError, VehicleParameters};
 
 use super::element::ElementError;
 use crate::source::tagged::read_tag;
-use crate::source::FieldPath;
+use crate::source::{FieldPath, Strict};
 
 /// The tag field of a component.
 pub const TAG: &str = "component";
@@ -136,7 +136,7 @@ pub fn drive_parameters(overrides: &Value) -> Result<TvdParameters, ElementError
     })?;
     merge(&mut merged, overrides);
     let parameters: TvdParameters =
-        serde_path_to_error::deserialize(merged).map_err(|e| ElementError {
+        serde_path_to_error::deserialize(Strict(merged)).map_err(|e| ElementError {
             field: drive.join(&FieldPath::parse(&e.path().to_string())),
             message: e.into_inner().to_string(),
         })?;

@@ -4,6 +4,7 @@
 
 mod json_locate;
 mod path;
+pub mod strict;
 pub mod tagged;
 mod toml_locate;
 
@@ -13,6 +14,7 @@ use std::path::Path;
 use serde::de::DeserializeOwned;
 
 pub use path::{FieldPath, Segment};
+pub use strict::Strict;
 
 use crate::error::{FileError, GearsimError};
 
@@ -95,12 +97,13 @@ impl Source {
         Ok(Self::new(&path.display().to_string(), &text, format))
     }
 
-    /// Parses the text into `T`; an error names the line, column and field.
+    /// Parses the text into `T`, every struct from an object ([`Strict`]); an error names the
+    /// line, column and field.
     pub fn parse<T: DeserializeOwned>(&self) -> Result<T, FileError> {
         match self.format {
             Format::Json => {
                 let mut de = serde_json::Deserializer::from_str(&self.text);
-                let value: T = serde_path_to_error::deserialize(&mut de).map_err(|e| {
+                let value: T = serde_path_to_error::deserialize(Strict(&mut de)).map_err(|e| {
                     let path = FieldPath::parse(&e.path().to_string());
                     self.json_error(path, e.inner())
                 })?;
@@ -110,7 +113,7 @@ impl Source {
             }
             Format::Toml => {
                 let de = toml::Deserializer::new(&self.text);
-                serde_path_to_error::deserialize(de).map_err(|e| {
+                serde_path_to_error::deserialize(Strict(de)).map_err(|e| {
                     let path = FieldPath::parse(&e.path().to_string());
                     let inner = e.into_inner();
                     let offset = inner
