@@ -108,7 +108,7 @@ impl MeshEvaluation {
 }
 
 /// A gear contact between wheel A and wheel B: a force element, never a constraint.
-#[derive(Debug, Clone)]
+#[derive(Debug)]
 pub struct GearContact<F = dyn FrictionLaw, S = dyn StiffnessLaw, E = dyn ForcingError>
 where
     F: FrictionLaw + ?Sized,
@@ -122,6 +122,29 @@ where
     forcing: Box<E>,
     assembly_offset: f64,
     clearance: bool,
+}
+
+/// Cloneable for boxed trait objects and concrete laws alike (the laws are `DynClone`).
+impl<F, S, E> Clone for GearContact<F, S, E>
+where
+    F: FrictionLaw + ?Sized,
+    S: StiffnessLaw + ?Sized,
+    E: ForcingError + ?Sized,
+    Box<F>: Clone,
+    Box<S>: Clone,
+    Box<E>: Clone,
+{
+    fn clone(&self) -> Self {
+        Self {
+            pair: self.pair.clone(),
+            backlash: self.backlash,
+            friction: self.friction.clone(),
+            stiffness: self.stiffness.clone(),
+            forcing: self.forcing.clone(),
+            assembly_offset: self.assembly_offset,
+            clearance: self.clearance,
+        }
+    }
 }
 
 impl<F, S, E> GearContact<F, S, E>

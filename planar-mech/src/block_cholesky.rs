@@ -10,7 +10,7 @@
 use nalgebra::{Cholesky, DMatrix, DVector, Dyn};
 
 /// One diagonal block of two or more coupled rates.
-#[derive(Debug)]
+#[derive(Debug, Clone)]
 struct Block {
     /// The rates of the block, ascending.
     rates: Vec<usize>,
@@ -23,7 +23,7 @@ struct Block {
 }
 
 /// The blocks of a mass matrix and their factors; solving does not allocate.
-#[derive(Debug)]
+#[derive(Debug, Clone)]
 pub(crate) struct BlockCholesky {
     /// Rates coupled to no other: M x = b is x = b / M_kk there (rate, M_kk).
     single: Vec<(usize, f64)>,

@@ -110,8 +110,8 @@ impl ModelBuilder {
     }
 }
 
-/// A validated model, ready to simulate.
-#[derive(Debug)]
+/// A validated model, ready to simulate (cloneable: element modes included).
+#[derive(Debug, Clone)]
 pub struct Model {
     pub(crate) tree: Tree,
     pub(crate) elements: Vec<Box<dyn ForceElement>>,

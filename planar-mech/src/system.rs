@@ -30,7 +30,7 @@ pub(crate) struct Counters {
 ///
 /// [`simulate`](crate::simulate) drives it; it is public for benchmarks, linearisation and
 /// custom drivers. [`Dynamics::derivative`] and [`Dynamics::jacobian_vector`] do not allocate.
-#[derive(Debug)]
+#[derive(Debug, Clone)]
 pub struct Dynamics {
     pub(crate) model: Model,
     pub(crate) kin: Kinematics,

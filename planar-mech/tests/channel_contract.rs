@@ -9,7 +9,7 @@ use planar_mech::{
 };
 
 /// Names two channels, records one.
-#[derive(Debug)]
+#[derive(Debug, Clone)]
 struct Miscounted;
 
 impl ForceElement for Miscounted {

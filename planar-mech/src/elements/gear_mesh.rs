@@ -23,7 +23,7 @@ use crate::tree::{Anchor, BodyTable};
 /// - with stiction, also the load direction s = ±1 (which wheel drives):
 ///   it flips when s·F falls below −F_h (hysteresis `load_threshold`, default 0.1 N), so the
 ///   friction ∝ load passes through a load reversal without a kink.
-#[derive(Debug, Clone)]
+#[derive(Debug)]
 pub struct GearMesh<F = dyn FrictionLaw, S = dyn StiffnessLaw, E = dyn ForcingError>
 where
     F: FrictionLaw + ?Sized,
@@ -41,6 +41,31 @@ where
     load_sign: Option<f64>,
     load_threshold: f64,
     delegated: Option<Delegated>,
+}
+
+/// Cloneable whenever its contact is (boxed laws or concrete ones).
+impl<F, S, E> Clone for GearMesh<F, S, E>
+where
+    F: FrictionLaw + ?Sized,
+    S: StiffnessLaw + ?Sized,
+    E: ForcingError + ?Sized,
+    GearContact<F, S, E>: Clone,
+{
+    fn clone(&self) -> Self {
+        Self {
+            name: self.name.clone(),
+            wheels: self.wheels.clone(),
+            contact: self.contact.clone(),
+            anchors: self.anchors,
+            flank: self.flank,
+            clearance: self.clearance,
+            friction: self.friction,
+            speed_threshold: self.speed_threshold,
+            load_sign: self.load_sign,
+            load_threshold: self.load_threshold,
+            delegated: self.delegated,
+        }
+    }
 }
 
 /// The friction state a [`GearSet`](super::GearSet) imposes on one of its meshes.
@@ -182,6 +207,7 @@ where
     F: FrictionLaw + ?Sized,
     S: StiffnessLaw + ?Sized,
     E: ForcingError + ?Sized,
+    GearContact<F, S, E>: Clone,
 {
     fn name(&self) -> &str {
         &self.name

@@ -33,7 +33,7 @@ use crate::GearMesh;
 /// connected set whose centre lines turn together (one carrier); channels and events are the
 /// meshes' plus `<name>.mode` (−1, 0, +1). With event-free friction laws the set is exactly
 /// its meshes side by side.
-#[derive(Debug)]
+#[derive(Debug, Clone)]
 pub struct GearSet {
     name: String,
     meshes: Vec<GearMesh>,

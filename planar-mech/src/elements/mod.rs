@@ -26,6 +26,8 @@ pub use translational_spring_damper::TranslationalSpringDamper;
 
 use std::fmt::Debug;
 
+use dyn_clone::DynClone;
+
 use nalgebra::{Vector2, Vector3};
 
 use crate::error::{ElementError, ModelError};
@@ -167,8 +169,10 @@ impl Loads {
 /// A force element of a planar model.
 ///
 /// `apply` runs inside the ODE right-hand side: it must not allocate. Discrete modes change
-/// only in `update_mode`, called at located events (sign changes of `guards`).
-pub trait ForceElement: Debug + Send + Sync {
+/// only in `update_mode`, called at located events (sign changes of `guards`). Elements are
+/// cloneable (`#[derive(Clone)]` suffices), so a model can be copied with its modes — an
+/// operating point for linearisation, an FMU state.
+pub trait ForceElement: DynClone + Debug + Send + Sync {
     /// The element's unique name (prefix of its channels).
     fn name(&self) -> &str;
 
@@ -245,3 +249,5 @@ pub trait ForceElement: Debug + Send + Sync {
         vec![]
     }
 }
+
+dyn_clone::clone_trait_object!(ForceElement);
