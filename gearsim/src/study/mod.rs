@@ -32,7 +32,7 @@ use serde_json::Value;
 pub use axis::{Axis, Sampling, Values};
 pub use measure::{Measure, NamedMeasure, Observed};
 pub use plots::PlotSpec;
-pub use table::{merge, CaseResult, Table};
+pub use table::{case_file, merge, write_case, CaseResult, Table};
 
 use crate::error::GearsimError;
 use crate::model::LoadedModel;
@@ -184,6 +184,9 @@ impl Shard {
 pub struct Study {
     /// The study file's text.
     pub source: Source,
+    /// The base model file's text (with `source`, all a machine needs to rebuild the study:
+    /// [`Study::new`]).
+    pub base_source: Source,
     /// The parsed study.
     pub file: StudyFile,
     /// The resolved base model as JSON (every default written out).
@@ -200,7 +203,15 @@ impl Study {
         let source = Source::read(path)?;
         let file: StudyFile = source.parse()?;
         let base_path = path.parent().unwrap_or(Path::new(".")).join(&file.base);
-        let base_model = LoadedModel::read(&base_path)?;
+        Self::new(source, Source::read(&base_path)?)
+    }
+
+    /// The study of the text `source` on the base model `base_source` (the file its `base`
+    /// names, already read: a worker on another machine gets the two texts, not the files);
+    /// errors name the field.
+    pub fn new(source: Source, base_source: Source) -> Result<Self, GearsimError> {
+        let file: StudyFile = source.parse()?;
+        let base_model = LoadedModel::parse(base_source.clone())?;
         let mut base = serde_json::to_value(base_model.resolved()?)
             .map_err(|e| GearsimError::Simulation(e.to_string()))?;
         let at =
@@ -264,6 +275,7 @@ impl Study {
         }
         Ok(Self {
             source,
+            base_source,
             file,
             base,
             cases,
@@ -295,11 +307,7 @@ impl Study {
             .filter(|c| !table::case_file(&cases_dir, &c.id).exists())
             .collect();
         let bar = progress(mine.len());
-        let end_time = if quick {
-            self.file.quick_end_time
-        } else {
-            None
-        };
+        let end_time = self.end_time(quick);
         mine.par_iter().try_for_each(|case| {
             let result = self.run_case(case, end_time);
             bar.inc(1);
@@ -312,6 +320,16 @@ impl Study {
             plots::draw_all(self, &table, out)?;
         }
         Ok(table)
+    }
+
+    /// The end time a case runs to in place of its model's: the study's `quick_end_time` for
+    /// a `--quick` run, `None` (the model's own) otherwise.
+    pub fn end_time(&self, quick: bool) -> Option<f64> {
+        if quick {
+            self.file.quick_end_time
+        } else {
+            None
+        }
     }
 
     /// Runs one case; a failure is recorded in the result, never returned.
