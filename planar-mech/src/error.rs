@@ -230,3 +230,55 @@ pub enum SimulationError {
         reason: String,
     },
 }
+
+/// A linearisation, modal analysis or frequency response that could not be made.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum LinearError {
+    /// No element has an input of this name.
+    #[error("unknown input `{name}`; the model's inputs: {}", known.join(", "))]
+    UnknownInput {
+        /// The name asked for.
+        name: String,
+        /// The inputs the model has.
+        known: Vec<String>,
+    },
+    /// The model has no channel of this name.
+    #[error("unknown output `{name}`; the model has {} channels, e.g. {}", known.len(), known.iter().take(8).cloned().collect::<Vec<_>>().join(", "))]
+    UnknownOutput {
+        /// The name asked for.
+        name: String,
+        /// The channels the model has.
+        known: Vec<String>,
+    },
+    /// An option out of range.
+    #[error("invalid `{field}` = {value}: must be {requirement}")]
+    InvalidOption {
+        /// The option's name.
+        field: &'static str,
+        /// The offending value.
+        value: f64,
+        /// What it must satisfy.
+        requirement: &'static str,
+    },
+    /// The model's right-hand side or channels were not finite about the operating point.
+    #[error("the linearisation at t = {time} s is not finite (an element's force is not differentiable there)")]
+    NonFinite {
+        /// Time of the operating point, s.
+        time: f64,
+    },
+    /// The eigenvalue iteration did not converge.
+    #[error("the eigenvalues of the state matrix at t = {time} s did not converge")]
+    Eigen {
+        /// Time of the operating point, s.
+        time: f64,
+    },
+    /// jωI − A is singular: an undamped mode exactly at this frequency.
+    #[error("jωI − A is singular at {frequency} Hz (an undamped mode at that frequency)")]
+    Singular {
+        /// The frequency, Hz.
+        frequency: f64,
+    },
+    /// The run to the operating point failed.
+    #[error(transparent)]
+    Simulation(#[from] SimulationError),
+}

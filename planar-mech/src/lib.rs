@@ -48,6 +48,7 @@ mod block_cholesky;
 mod body;
 mod elements;
 mod error;
+pub mod linear;
 mod mat_v4;
 mod model;
 mod run;
@@ -62,11 +63,14 @@ pub use elements::{
     GearMesh, GearSet, Loads, Motor, PlanarSpringDamper, RotationalElastoBacklash,
     RotationalSpringDamper, SlipState, StickSlip, TranslationalSpringDamper,
 };
-pub use error::{ElementError, ModelError, NonFinite, SimulationError, SolverContext};
+pub use error::{ElementError, LinearError, ModelError, NonFinite, SimulationError, SolverContext};
+pub use linear::{Linearisation, OperatingPoint};
 pub use model::{Model, ModelBuilder};
 pub use run::{Event, Run, Statistics};
 pub use signal::Signal;
-pub use simulation::{simulate, simulate_with, Control, Method, SimulationOptions};
+pub use simulation::{
+    operating_points, simulate, simulate_with, Control, Method, SimulationOptions,
+};
 pub use system::Dynamics;
 pub use tree::{Anchor, BodyTable, FrameState, Kinematics};
 

@@ -12,6 +12,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::body::Motion;
 use crate::error::{SimulationError, SolverContext};
+use crate::linear::OperatingPoint;
 use crate::model::Model;
 use crate::run::{Event, Run, Statistics};
 use crate::system::Dynamics;
@@ -125,6 +126,31 @@ pub fn simulate_with(
     options: &SimulationOptions,
     monitor: &mut dyn FnMut(f64) -> Control,
 ) -> Result<Run, SimulationError> {
+    Ok(run(model, options, monitor, &[])?.0)
+}
+
+/// Simulates `model` like [`simulate`] and keeps a copy of the system at each of `times`
+/// (sorted or not; times ≤ 0 give the consistent initial point, times ≥ the end time the
+/// final one): operating points with their state and every element's mode, for
+/// [`OperatingPoint::linearise`]. The integrator stops exactly at each time (without a
+/// restart), so the run equals a plain one to within the solver tolerance.
+pub fn operating_points(
+    model: Model,
+    options: &SimulationOptions,
+    times: &[f64],
+) -> Result<(Run, Vec<OperatingPoint>), SimulationError> {
+    let (run, mut points) = run(model, options, &mut |_| Control::Continue, times)?;
+    points.sort_by(|a, b| a.time.total_cmp(&b.time));
+    Ok((run, points))
+}
+
+/// The run behind [`simulate_with`] and [`operating_points`].
+fn run(
+    model: Model,
+    options: &SimulationOptions,
+    monitor: &mut dyn FnMut(f64) -> Control,
+    snapshots: &[f64],
+) -> Result<(Run, Vec<OperatingPoint>), SimulationError> {
     options.validate()?;
     let system = RefCell::new(Dynamics::new(model));
     let (n, x0, roots) = {
@@ -143,6 +169,13 @@ pub fn simulate_with(
     } else {
         recorder.log_events(&system, 0.0, changed, options)?;
     }
+    let initial_points = snapshots.iter().filter(|&&t| t <= 0.0);
+    let mut points: Vec<OperatingPoint> = initial_points
+        .map(|_| OperatingPoint::new(0.0, x0.clone(), system.borrow().clone()))
+        .collect();
+    let end = options.end_time;
+    let stops = stop_list(system.borrow().breakpoints(end), snapshots, end);
+    let final_points = snapshots.iter().filter(|&&t| t >= end).count();
     let solver_error = |e: diffsol::error::DiffsolError| SimulationError::Solver {
         time: 0.0,
         cause: e.to_string(),
@@ -166,20 +199,25 @@ pub fn simulate_with(
         .build()
         .map_err(solver_error)?;
     problem.ode_options.max_number_timesteps = options.max_steps;
-    match options.method {
+    let driver = Driver {
+        recorder,
+        monitor,
+        stops,
+        points: &mut points,
+        final_points,
+    };
+    let run = match options.method {
         Method::Bdf => drive(
             problem.bdf::<NalgebraLU<f64>>().map_err(solver_error)?,
             &system,
             options,
-            recorder,
-            monitor,
+            driver,
         ),
         Method::TrBdf2 => drive(
             problem.tr_bdf2::<NalgebraLU<f64>>().map_err(solver_error)?,
             &system,
             options,
-            recorder,
-            monitor,
+            driver,
         ),
         Method::Esdirk34 => drive(
             problem
@@ -187,10 +225,54 @@ pub fn simulate_with(
                 .map_err(solver_error)?,
             &system,
             options,
-            recorder,
-            monitor,
+            driver,
         ),
+    }?;
+    Ok((run, points))
+}
+
+/// A time the driver stops at: a signal breakpoint (restart there) and/or a snapshot (copy
+/// the system there).
+#[derive(Debug, Clone, Copy)]
+struct Stop {
+    time: f64,
+    restart: bool,
+    snapshot: bool,
+}
+
+/// The stops in (0, end), latest first (the driver pops them).
+fn stop_list(breakpoints: Vec<f64>, snapshots: &[f64], end: f64) -> Vec<Stop> {
+    let mut stops: Vec<Stop> = breakpoints
+        .into_iter()
+        .map(|time| Stop {
+            time,
+            restart: true,
+            snapshot: false,
+        })
+        .collect();
+    for &time in snapshots.iter().filter(|&&t| t > 0.0 && t < end) {
+        match stops.iter_mut().find(|s| s.time == time) {
+            Some(s) => s.snapshot = true,
+            None => stops.push(Stop {
+                time,
+                restart: false,
+                snapshot: true,
+            }),
+        }
     }
+    stops.sort_by(|a, b| b.time.total_cmp(&a.time));
+    stops
+}
+
+/// What the event loop carries besides the solver: the recorder, the monitor, the stops
+/// still ahead and the operating points taken.
+struct Driver<'m, 'p> {
+    recorder: Recorder,
+    monitor: &'m mut dyn FnMut(f64) -> Control,
+    stops: Vec<Stop>,
+    points: &'p mut Vec<OperatingPoint>,
+    /// How many snapshots fall at or after the end time (taken there).
+    final_points: usize,
 }
 
 /// The event loop over diffsol's `step()`.
@@ -198,8 +280,7 @@ fn drive<'a, Eqn, S>(
     mut solver: S,
     system: &RefCell<Dynamics>,
     options: &SimulationOptions,
-    mut recorder: Recorder,
-    monitor: &mut dyn FnMut(f64) -> Control,
+    driver: Driver,
 ) -> Result<Run, SimulationError>
 where
     Eqn: OdeEquations<T = f64, V = State> + 'a,
@@ -215,9 +296,14 @@ where
             (i as f64 * options.output_interval).min(end)
         }
     };
+    let Driver {
+        mut recorder,
+        monitor,
+        mut stops,
+        points,
+        final_points,
+    } = driver;
     let mut next_grid = 0;
-    let mut breakpoints = system.borrow().breakpoints(end);
-    breakpoints.reverse();
     let mut restarts = 0;
     let fail = |system: &RefCell<Dynamics>, events: &[Event], t: f64, cause: String| {
         let failure = system.borrow_mut().failure.take();
@@ -244,11 +330,7 @@ where
     };
     loop {
         let t_now = solver.state().t;
-        let stop = breakpoints
-            .last()
-            .copied()
-            .filter(|&b| b < end)
-            .unwrap_or(end);
+        let stop = stops.last().map_or(end, |s| s.time);
         solver
             .set_stop_time(stop)
             .map_err(|e| fail(system, &recorder.run.events, t_now, e.to_string()))?;
@@ -317,13 +399,26 @@ where
             recorder.sample(system, grid(next_grid), y.batch_as_slice(0));
             next_grid += 1;
         }
+        let y = solver.state().y.clone_as_vec();
         if reached >= end {
+            points.extend(
+                (0..final_points)
+                    .map(|_| OperatingPoint::new(reached, y.clone(), system.borrow().clone())),
+            );
             break;
         }
-        breakpoints.pop();
-        restarts += 1;
-        let y = solver.state().y.clone_as_vec();
-        restart(&mut solver, system, reached, &y);
+        let Some(s) = stops.pop() else { break };
+        if s.snapshot {
+            points.push(OperatingPoint::new(
+                reached,
+                y.clone(),
+                system.borrow().clone(),
+            ));
+        }
+        if s.restart {
+            restarts += 1;
+            restart(&mut solver, system, reached, &y);
+        }
     }
     let stats = solver.get_statistics();
     let system = system.borrow();
@@ -368,13 +463,11 @@ struct Recorder {
     events_per_element: Vec<usize>,
     recent_events: Vec<Vec<f64>>,
     sampling_evaluations: usize,
-    has_position: Vec<bool>,
     row: Vec<f64>,
 }
 
 impl Recorder {
     fn new(system: &Dynamics) -> Self {
-        let has_position = system.model.tree.has_position_channels();
         let channels = system.model.channels();
         let columns = vec![vec![]; channels.len()];
         let elements = system.model.elements.len();
@@ -387,7 +480,6 @@ impl Recorder {
             events_per_element: vec![0; elements],
             recent_events: vec![vec![]; elements],
             sampling_evaluations: 0,
-            has_position,
             row: vec![],
         }
     }
@@ -425,27 +517,8 @@ impl Recorder {
     }
 
     fn sample(&mut self, system: &RefCell<Dynamics>, t: f64, x: &[f64]) {
-        let mut s = system.borrow_mut();
-        let mut dx = vec![0.0; x.len()];
-        s.derivative(t, x, &mut dx);
-        s.failure = None;
+        system.borrow_mut().channel_values(t, x, &mut self.row);
         self.sampling_evaluations += 1;
-        let bearings = s.joint_forces();
-        self.row.clear();
-        for (i, f) in s.kin.frames.iter().enumerate() {
-            self.row.extend([f.angle, f.angular_velocity]);
-            if self.has_position[i] {
-                self.row.extend([
-                    f.position.x,
-                    f.position.y,
-                    f.velocity.x,
-                    f.velocity.y,
-                    bearings[i].x,
-                    bearings[i].y,
-                ]);
-            }
-        }
-        s.record_elements(t, x, &mut self.row);
         self.run.push_row(t, &self.row);
     }
 }

@@ -55,6 +55,7 @@ pub struct Dynamics {
     pub(crate) lock_moments: Vec<f64>,
     state_offsets: Vec<usize>,
     body_accelerations: Vec<Vector3<f64>>,
+    has_position: Vec<bool>,
     pub(crate) failure: Option<Failure>,
     /// The first element whose force or torque was not finite since the last accepted step.
     pub(crate) non_finite: Option<NonFinite>,
@@ -93,6 +94,7 @@ impl Dynamics {
                 })
                 .collect(),
             body_accelerations: vec![Vector3::zeros(); model.tree.bodies.len()],
+            has_position: model.tree.has_position_channels(),
             kin: model.tree.kinematics(),
             loads: Loads::new(model.tree.bodies.len()),
             q: vec![0.0; n],
@@ -520,6 +522,106 @@ impl Dynamics {
         for (i, e) in self.model.elements.iter().enumerate() {
             e.record(&self.context(i, t, x), out);
         }
+    }
+
+    /// The values of every channel of [`Model::channels`] at (t, x), in that order, into
+    /// `row` (cleared first).
+    pub fn channel_values(&mut self, t: f64, x: &[f64], row: &mut Vec<f64>) {
+        let mut dx = vec![0.0; x.len()];
+        self.derivative(t, x, &mut dx);
+        self.failure = None;
+        let bearings = self.joint_forces();
+        row.clear();
+        for (i, f) in self.kin.frames.iter().enumerate() {
+            row.extend([f.angle, f.angular_velocity]);
+            if self.has_position[i] {
+                row.extend([
+                    f.position.x,
+                    f.position.y,
+                    f.velocity.x,
+                    f.velocity.y,
+                    bearings[i].x,
+                    bearings[i].y,
+                ]);
+            }
+        }
+        self.record_elements(t, x, row);
+    }
+
+    /// The model (its elements in their current modes).
+    pub fn model(&self) -> &Model {
+        &self.model
+    }
+
+    /// The name of every state: `q:<coordinate>` and `u:<coordinate>` for the joint
+    /// coordinates and rates, `<element>.state<i>` for the elements' auxiliary states.
+    pub fn state_names(&self) -> Vec<String> {
+        let coordinates = self.model.tree.coordinate_names();
+        let mut names: Vec<String> = coordinates.iter().map(|c| format!("q:{c}")).collect();
+        names.extend(coordinates.iter().map(|c| format!("u:{c}")));
+        for e in &self.model.elements {
+            names.extend((0..e.state_count()).map(|i| format!("{}.state{i}", e.name())));
+        }
+        names
+    }
+
+    /// The inputs of every element (offsets added to their signals), in element order.
+    pub fn inputs(&self) -> Vec<(String, &'static str)> {
+        self.model
+            .elements
+            .iter()
+            .flat_map(|e| e.inputs())
+            .map(|c| (c.name, c.unit))
+            .collect()
+    }
+
+    /// Sets input `k` (numbered as in [`Dynamics::inputs`]) to `value`; false when there is
+    /// no such input.
+    pub fn set_input(&mut self, k: usize, value: f64) -> bool {
+        let mut first = 0;
+        for e in &mut self.model.elements {
+            let count = e.inputs().len();
+            if k < first + count {
+                e.set_input(k - first, value);
+                return true;
+            }
+            first += count;
+        }
+        false
+    }
+
+    /// The generalised force of element `i` alone at (t, x) (Σ Jᵀ of its wrenches, without
+    /// a lock moment) into `out` (length: the number of coordinates).
+    pub(crate) fn element_generalized_force(
+        &mut self,
+        i: usize,
+        t: f64,
+        x: &[f64],
+        out: &mut [f64],
+    ) {
+        self.update_kinematics(t, x);
+        self.loads.clear();
+        let e = &self.model.elements[i];
+        let offset = self.state_offsets[i];
+        let ctx = element_context(t, &self.kin, 0.0, &x[offset..offset + e.state_count()], &[]);
+        // A failing element contributes nothing here; the simulation reports its failure.
+        let _ = e.apply(&ctx, &mut self.loads);
+        out.fill(0.0);
+        self.model.tree.add_load_forces(&self.kin, &self.loads, out);
+    }
+
+    /// The excitation frequencies (Hz) of every element at (t, x) (see
+    /// [`ForceElement::excitations`](crate::ForceElement::excitations)), without repeats of
+    /// a name.
+    pub fn excitations(&mut self, t: f64, x: &[f64]) -> Vec<(String, f64)> {
+        self.update_kinematics(t, x);
+        let mut out = vec![];
+        for (i, e) in self.model.elements.iter().enumerate() {
+            e.excitations(&self.context(i, t, x), &mut out);
+        }
+        let mut seen = std::collections::HashSet::new();
+        out.retain(|(name, _)| seen.insert(name.clone()));
+        out
     }
 
     /// Joint reaction force on each body from its parent (world frame), after `derivative`.

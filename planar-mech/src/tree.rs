@@ -87,6 +87,23 @@ fn finite(field: String, v: f64) -> Result<f64, ModelError> {
 }
 
 impl Tree {
+    /// The name of every joint coordinate, in coordinate order: `<body>.angle` (revolute, the
+    /// angle relative to the parent), `<body>.s` (prismatic), `<body>.x`, `<body>.y`,
+    /// `<body>.angle` (planar, in the parent's frame).
+    pub(crate) fn coordinate_names(&self) -> Vec<String> {
+        let mut names = vec![];
+        for b in &self.bodies {
+            let coordinates: &[&str] = match b.joint {
+                Joint::Revolute { .. } => &["angle"],
+                Joint::Prismatic { .. } => &["s"],
+                Joint::Planar { .. } => &["x", "y", "angle"],
+                Joint::Rigid { .. } => &[],
+            };
+            names.extend(coordinates.iter().map(|c| format!("{}.{c}", b.name)));
+        }
+        names
+    }
+
     /// Per body: whether it has meaningful position channels (it or a descendant has mass).
     pub(crate) fn has_position_channels(&self) -> Vec<bool> {
         let mut subtree_mass: Vec<f64> = self.bodies.iter().map(|b| b.mass).collect();
@@ -403,12 +420,37 @@ impl Tree {
         gravity: Vector2<f64>,
         forces: &mut [f64],
     ) {
+        self.add_projected(kin, forces, |i, b| {
+            let c = kin.bias[i];
+            (
+                loads.force(i) + gravity * b.mass - Vector2::new(c.x, c.y) * b.mass,
+                loads.torque(i) - b.inertia * c.z,
+            )
+        });
+    }
+
+    /// Adds the generalised forces Σ Jᵀ w of the applied wrenches alone (no gravity, no
+    /// inertial bias) to `forces`: an element's share of Q.
+    pub fn add_load_forces(
+        &self,
+        kin: &Kinematics,
+        loads: &crate::elements::Loads,
+        forces: &mut [f64],
+    ) {
+        self.add_projected(kin, forces, |i, _| (loads.force(i), loads.torque(i)));
+    }
+
+    /// Adds Σ Jᵀ (f, τ) over the bodies, with body i's wrench from `wrench(i, body)`.
+    fn add_projected(
+        &self,
+        kin: &Kinematics,
+        forces: &mut [f64],
+        wrench: impl Fn(usize, &TreeBody) -> (Vector2<f64>, f64),
+    ) {
         let j = &kin.jacobian;
         for (i, b) in self.bodies.iter().enumerate() {
             let r = 3 * i;
-            let c = kin.bias[i];
-            let f = loads.force(i) + gravity * b.mass - Vector2::new(c.x, c.y) * b.mass;
-            let tau = loads.torque(i) - b.inertia * c.z;
+            let (f, tau) = wrench(i, b);
             for &k in &b.dofs {
                 forces[k] += j[(r, k)] * f.x + j[(r + 1, k)] * f.y + j[(r + 2, k)] * tau;
             }

@@ -7,12 +7,14 @@ use crate::error::{ElementError, ModelError};
 use crate::signal::Signal;
 use crate::tree::{Anchor, BodyTable};
 
-/// A torque τ(t) = signal on a body (counter-clockwise positive), N·m.
+/// A torque τ(t) = signal + input on a body (counter-clockwise positive), N·m; the input
+/// `<name>.tau` (default 0) is set by a linearisation or a co-simulation master.
 #[derive(Debug, Clone)]
 pub struct AppliedTorque {
     name: String,
     body: String,
     signal: Signal,
+    input: f64,
     anchor: Anchor,
 }
 
@@ -23,8 +25,14 @@ impl AppliedTorque {
             name: name.into(),
             body: body.into(),
             signal,
+            input: 0.0,
             anchor: Anchor::Housing,
         }
+    }
+
+    /// The torque at time `t`: the signal plus the input, N·m.
+    fn value(&self, t: f64) -> f64 {
+        self.signal.value(t) + self.input
     }
 }
 
@@ -40,7 +48,7 @@ impl ForceElement for AppliedTorque {
     }
 
     fn apply(&self, ctx: &ElementContext, loads: &mut Loads) -> Result<(), ElementError> {
-        loads.add(self.anchor, Vector2::zeros(), self.signal.value(ctx.time));
+        loads.add(self.anchor, Vector2::zeros(), self.value(ctx.time));
         Ok(())
     }
 
@@ -49,21 +57,32 @@ impl ForceElement for AppliedTorque {
     }
 
     fn record(&self, ctx: &ElementContext, out: &mut Vec<f64>) {
-        out.push(self.signal.value(ctx.time));
+        out.push(self.value(ctx.time));
     }
 
     fn breakpoints(&self) -> Vec<f64> {
         self.signal.breakpoints()
     }
+
+    fn inputs(&self) -> Vec<ChannelSpec> {
+        self.channels()
+    }
+
+    fn set_input(&mut self, _index: usize, value: f64) {
+        self.input = value;
+    }
 }
 
-/// A force F(t) = signal · direction at a body's frame origin, direction fixed in the world, N.
+/// A force F(t) = (signal + input) · direction at a body's frame origin, direction fixed in the
+/// world, N; the input `<name>.f` (default 0) is set by a linearisation or a co-simulation
+/// master.
 #[derive(Debug, Clone)]
 pub struct AppliedForce {
     name: String,
     body: String,
     direction: Vector2<f64>,
     signal: Signal,
+    input: f64,
     anchor: Anchor,
 }
 
@@ -75,8 +94,14 @@ impl AppliedForce {
             body: body.into(),
             direction: Vector2::new(direction[0], direction[1]),
             signal,
+            input: 0.0,
             anchor: Anchor::Housing,
         }
+    }
+
+    /// The force magnitude at time `t`: the signal plus the input, N.
+    fn value(&self, t: f64) -> f64 {
+        self.signal.value(t) + self.input
     }
 }
 
@@ -101,11 +126,7 @@ impl ForceElement for AppliedForce {
     }
 
     fn apply(&self, ctx: &ElementContext, loads: &mut Loads) -> Result<(), ElementError> {
-        loads.add(
-            self.anchor,
-            self.direction * self.signal.value(ctx.time),
-            0.0,
-        );
+        loads.add(self.anchor, self.direction * self.value(ctx.time), 0.0);
         Ok(())
     }
 
@@ -114,10 +135,18 @@ impl ForceElement for AppliedForce {
     }
 
     fn record(&self, ctx: &ElementContext, out: &mut Vec<f64>) {
-        out.push(self.signal.value(ctx.time));
+        out.push(self.value(ctx.time));
     }
 
     fn breakpoints(&self) -> Vec<f64> {
         self.signal.breakpoints()
+    }
+
+    fn inputs(&self) -> Vec<ChannelSpec> {
+        self.channels()
+    }
+
+    fn set_input(&mut self, _index: usize, value: f64) {
+        self.input = value;
     }
 }

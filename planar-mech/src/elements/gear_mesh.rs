@@ -294,6 +294,22 @@ where
         c
     }
 
+    fn excitations(&self, ctx: &ElementContext, out: &mut Vec<(String, f64)>) {
+        let Ok(e) = self.evaluate(ctx) else { return };
+        let pair = self.contact.pair();
+        let turn = std::f64::consts::TAU;
+        let (rate_a, rate_b) = (e.kinematics.rate_a.abs(), e.kinematics.rate_b.abs());
+        out.push((
+            format!("{}.mesh", self.name),
+            pair.constants.teeth_a * rate_a / turn,
+        ));
+        for (wheel, rate) in [(&self.wheels[0], rate_a), (&self.wheels[1], rate_b)] {
+            for order in [1.0, 2.0] {
+                out.push((format!("{wheel}.order{order}"), order * rate / turn));
+            }
+        }
+    }
+
     fn record(&self, ctx: &ElementContext, out: &mut Vec<f64>) {
         match self.evaluate(ctx) {
             Ok(e) => {

@@ -198,6 +198,12 @@ impl ForceElement for GearSet {
         c
     }
 
+    fn excitations(&self, ctx: &ElementContext, out: &mut Vec<(String, f64)>) {
+        for mesh in &self.meshes {
+            mesh.excitations(ctx, out);
+        }
+    }
+
     fn record(&self, ctx: &ElementContext, out: &mut Vec<f64>) {
         for m in &self.meshes {
             m.record(ctx, out);

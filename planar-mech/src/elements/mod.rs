@@ -248,6 +248,20 @@ pub trait ForceElement: DynClone + Debug + Send + Sync {
     fn breakpoints(&self) -> Vec<f64> {
         vec![]
     }
+
+    /// The element's inputs: offsets added to its signals, which a linearisation perturbs
+    /// (the B matrix) and a co-simulation master sets. None by default.
+    fn inputs(&self) -> Vec<ChannelSpec> {
+        vec![]
+    }
+
+    /// Sets input `index` (of [`ForceElement::inputs`]) to `value` in its unit.
+    fn set_input(&mut self, _index: usize, _value: f64) {}
+
+    /// The excitation frequencies (Hz) the element imposes at this instant, appended to `out`
+    /// as (name, frequency): a gear mesh gives its tooth-mesh frequency and the first two
+    /// rotation orders of both wheels (a Campbell diagram overlays them on the modes).
+    fn excitations(&self, _ctx: &ElementContext, _out: &mut Vec<(String, f64)>) {}
 }
 
 dyn_clone::clone_trait_object!(ForceElement);

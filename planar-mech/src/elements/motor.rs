@@ -10,6 +10,7 @@ use crate::tree::{Anchor, BodyTable};
 /// A motor whose air-gap torque τ follows a reference τ_ref(t) through a first-order lag,
 /// dτ/dt = (τ_ref − τ)/T (the paper's main and differential motors, T = 1 ms). The torque
 /// acts +τ on the rotor and −τ on the stator (the housing or a body). One auxiliary state, τ.
+/// The input `<name>.tau_ref` (default 0) is added to the reference.
 #[derive(Debug, Clone)]
 pub struct Motor {
     name: String,
@@ -17,6 +18,7 @@ pub struct Motor {
     reference: Signal,
     time_constant: f64,
     initial_torque: f64,
+    input: f64,
     anchors: [Anchor; 2],
 }
 
@@ -36,6 +38,7 @@ impl Motor {
             reference,
             time_constant,
             initial_torque: 0.0,
+            input: 0.0,
             anchors: [Anchor::Housing; 2],
         }
     }
@@ -44,6 +47,11 @@ impl Motor {
     pub fn with_initial_torque(mut self, torque: f64) -> Self {
         self.initial_torque = torque;
         self
+    }
+
+    /// The reference torque at time `t`: the signal plus the input, N·m.
+    fn reference(&self, t: f64) -> f64 {
+        self.reference.value(t) + self.input
     }
 
     fn speed(&self, ctx: &ElementContext) -> f64 {
@@ -81,7 +89,7 @@ impl ForceElement for Motor {
     }
 
     fn state_derivative(&self, ctx: &ElementContext, out: &mut [f64]) {
-        out[0] = (self.reference.value(ctx.time) - ctx.state[0]) / self.time_constant;
+        out[0] = (self.reference(ctx.time) - ctx.state[0]) / self.time_constant;
     }
 
     fn channels(&self) -> Vec<ChannelSpec> {
@@ -95,10 +103,18 @@ impl ForceElement for Motor {
 
     fn record(&self, ctx: &ElementContext, out: &mut Vec<f64>) {
         let (tau, w) = (ctx.state[0], self.speed(ctx));
-        out.extend([tau, self.reference.value(ctx.time), w, tau * w]);
+        out.extend([tau, self.reference(ctx.time), w, tau * w]);
     }
 
     fn breakpoints(&self) -> Vec<f64> {
         self.reference.breakpoints()
+    }
+
+    fn inputs(&self) -> Vec<ChannelSpec> {
+        vec![ChannelSpec::new(format!("{}.tau_ref", self.name), "N.m")]
+    }
+
+    fn set_input(&mut self, _index: usize, value: f64) {
+        self.input = value;
     }
 }
