@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import pathlib
 from typing import Any, Literal
 
 import numpy as np
@@ -101,8 +102,8 @@ class Result:
         dir: str | os.PathLike[str],
         stem: str = "result",
         format: Literal["csv", "mat"] = "csv",
-    ) -> str:
-        """Writes ``dir/<stem>.csv`` (+ provenance sidecar) or ``dir/<stem>.mat``."""
+    ) -> pathlib.Path:
+        """Writes ``dir/<stem>.csv`` (+ provenance sidecar) or ``dir/<stem>.mat``; the path."""
 
 class Study:
     """A design study (docs/sweeps.md); pickles as the texts of its two files."""

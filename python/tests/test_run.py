@@ -98,9 +98,16 @@ def test_the_gil_is_released_while_a_model_runs():
 
 def test_ctrl_c_stops_a_run_with_keyboard_interrupt():
     model = long_car()
+    # Python's own Ctrl-C handler, also where the test runner was started with SIGINT ignored
+    # (a background job of a script).
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
     timer = threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT))
-    started = time.monotonic()
-    timer.start()
-    with pytest.raises(KeyboardInterrupt):
-        model.run()
-    assert time.monotonic() - started < 5.0
+    try:
+        started = time.monotonic()
+        timer.start()
+        with pytest.raises(KeyboardInterrupt):
+            model.run()
+        assert time.monotonic() - started < 5.0
+    finally:
+        timer.cancel()
+        signal.signal(signal.SIGINT, previous)
