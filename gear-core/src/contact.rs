@@ -167,9 +167,16 @@ where
     }
 
     /// Sets the total backlash along the line of action (m, ≥ 0), split equally over the flanks.
+    /// A backlash below [`BACKLASH_RESOLUTION`](crate::BACKLASH_RESOLUTION) (1 µm) is none: the
+    /// mesh stays backlash-free (bilateral, no flank events).
     pub fn with_backlash(mut self, backlash: f64) -> Result<Self, GearError> {
-        self.backlash = require_non_negative("backlash", backlash)?;
-        self.clearance = backlash > 0.0;
+        require_non_negative("backlash", backlash)?;
+        self.backlash = if backlash < crate::BACKLASH_RESOLUTION {
+            0.0
+        } else {
+            backlash
+        };
+        self.clearance = self.backlash > 0.0;
         Ok(self)
     }
 
@@ -205,6 +212,7 @@ where
     pub fn validate(&self) -> Result<(), GearError> {
         self.friction.validate()?;
         self.stiffness.validate()?;
+        self.stiffness.validate_for(&self.pair.constants)?;
         self.forcing.validate()
     }
 

@@ -6,7 +6,7 @@ use thiserror::Error;
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum GearError {
     /// A numeric parameter is outside its admissible range (or NaN).
-    #[error("invalid parameter `{field}` = {value}: must be {requirement}")]
+    #[error("invalid parameter `{field}` = {}: must be {requirement}", Number(*.value))]
     InvalidParameter {
         /// Dotted name of the parameter, e.g. `wheel_a.teeth`.
         field: String,
@@ -46,6 +46,22 @@ pub enum GearError {
         /// What goes wrong there.
         reason: String,
     },
+}
+
+/// A value as an error shows it: in exponent form when it is very small or very large
+/// (`5e-324`, `2e19`), else as written (`0.5`, `NaN`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Number(pub f64);
+
+impl std::fmt::Display for Number {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let magnitude = self.0.abs();
+        if magnitude != 0.0 && !(1e-4..1e16).contains(&magnitude) {
+            write!(f, "{:e}", self.0)
+        } else {
+            write!(f, "{}", self.0)
+        }
+    }
 }
 
 /// Checks that `value` is finite and strictly positive.

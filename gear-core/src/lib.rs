@@ -28,6 +28,7 @@
 #![deny(missing_docs)]
 
 pub mod backlash;
+pub mod bounds;
 pub mod catalogue;
 mod contact;
 mod error;
@@ -37,10 +38,11 @@ mod pair;
 mod wheel;
 
 pub use backlash::FlankMode;
+pub use bounds::{Bound, BACKLASH_RESOLUTION};
 pub use contact::{
     FrictionMode, GearContact, MeshEvaluation, MeshModes, Wrench, EVENT_FREE_LOAD_SMOOTHING,
 };
-pub use error::{require_finite, require_non_negative, require_positive, GearError};
+pub use error::{require_finite, require_non_negative, require_positive, GearError, Number};
 pub use kinematics::{MeshKinematics, WheelState};
 pub use laws::{
     Compression, DrivingWheel, ForcingError, ForcingValue, FrictionLaw, MeshState, StiffnessLaw,

@@ -91,7 +91,14 @@ impl WheelParameters {
                 requirement: "below π/2 rad",
             });
         }
-        require_positive(&field("face_width"), self.face_width)?;
+        let width = crate::bounds::FACE_WIDTH_TO_MODULE;
+        if width.check("", self.face_width / module).is_err() {
+            return Err(GearError::InvalidParameter {
+                field: field("face_width"),
+                value: self.face_width,
+                requirement: width.requirement,
+            });
+        }
         let x = require_finite(&field("profile_shift"), self.profile_shift)?;
         let ha = require_non_negative(&field("addendum"), self.addendum)?;
         let hf = require_non_negative(&field("dedendum"), self.dedendum)?;

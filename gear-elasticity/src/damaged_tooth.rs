@@ -3,7 +3,7 @@
 use std::f64::consts::TAU;
 
 use gear_core::catalogue::StiffnessLawEntry;
-use gear_core::{Compression, GearError, StiffnessLaw, StiffnessParts};
+use gear_core::{Compression, GearError, PairConstants, StiffnessLaw, StiffnessParts};
 use serde::{Deserialize, Serialize};
 
 use crate::{invalid, Linear};
@@ -33,7 +33,8 @@ pub enum Wheel {
 /// configuration; tooth k is the one there after the wheel has turned k pitches forward
 /// (counter-clockwise). Wheel B of an external pair turns backwards while A turns forwards,
 /// so its teeth pass in the order 0, z_B − 1, z_B − 2, …; the modulo is Euclidean. A `tooth`
-/// index ≥ z_w (the teeth are not known before the law meets its pair) is clamped to z_w − 1.
+/// index ≥ z_w is an error when the contact is validated (`validate_for`: the teeth are not
+/// known before the law meets its pair).
 ///
 /// The whole mesh stiffness is reduced while the tooth is within ±ε_α/2 base pitches of the
 /// pitch point (ε_α the transverse contact ratio), so the added ripple repeats once per
@@ -55,7 +56,7 @@ pub struct DamagedTooth {
     pub law: Box<dyn StiffnessLaw>,
     /// The wheel with the damaged tooth.
     pub wheel: Wheel,
-    /// Index of the damaged tooth, 0 ≤ tooth < z_w (clamped to z_w − 1).
+    /// Index of the damaged tooth, 0 ≤ tooth < z_w.
     pub tooth: u32,
     /// Factor on the elastic and damping parts while the tooth is in mesh, in [0, 1].
     pub factor: f64,
@@ -101,7 +102,7 @@ impl DamagedTooth {
         if teeth.is_nan() || teeth < 1.0 {
             return false;
         }
-        let tooth = f64::from(self.tooth).min(teeth - 1.0);
+        let tooth = f64::from(self.tooth);
         let offset = (passed - tooth + 0.5 * teeth).rem_euclid(teeth) - 0.5 * teeth;
         offset.abs() <= 0.5 * c.geometry.transverse_contact_ratio
     }
@@ -137,18 +138,38 @@ impl StiffnessLaw for DamagedTooth {
         if !(0.0..=1.0).contains(&self.factor) {
             return Err(invalid("factor", self.factor, "in [0, 1]"));
         }
-        self.law.validate().map_err(|e| match e {
-            GearError::InvalidParameter {
-                field,
-                value,
-                requirement,
-            } => GearError::InvalidParameter {
-                field: format!("healthy.{field}"),
-                value,
-                requirement,
-            },
-            other => other,
-        })
+        self.law.validate().map_err(in_healthy)
+    }
+
+    fn validate_for(&self, pair: &PairConstants) -> Result<(), GearError> {
+        let teeth = match self.wheel {
+            Wheel::A => pair.teeth_a,
+            Wheel::B => pair.teeth_b,
+        };
+        if f64::from(self.tooth) >= teeth {
+            return Err(invalid(
+                "tooth",
+                f64::from(self.tooth),
+                "a tooth of the chosen wheel: 0 ≤ tooth < its number of teeth",
+            ));
+        }
+        self.law.validate_for(pair).map_err(in_healthy)
+    }
+}
+
+/// An error of the healthy law, its field under `healthy`.
+fn in_healthy(e: GearError) -> GearError {
+    match e {
+        GearError::InvalidParameter {
+            field,
+            value,
+            requirement,
+        } => GearError::InvalidParameter {
+            field: format!("healthy.{field}"),
+            value,
+            requirement,
+        },
+        other => other,
     }
 }
 
@@ -227,10 +248,23 @@ mod tests {
     }
 
     #[test]
-    fn tooth_index_beyond_the_wheel_is_clamped() {
-        let law = damaged(Wheel::A, 500);
-        assert!(law.in_mesh(&compression(1e-6, 0.0, 19.0 * TAU / 20.0, 0.0)));
-        assert!(!law.in_mesh(&compression(1e-6, 0.0, 10.0 * TAU / 20.0, 0.0)));
+    fn a_tooth_beyond_the_wheel_is_an_error_naming_the_teeth() {
+        let pair = compression(0.0, 0.0, 0.0, 0.0).pair;
+        assert_eq!(pair.teeth_a, 20.0);
+        assert!(damaged(Wheel::A, 19).validate_for(&pair).is_ok());
+        let e = damaged(Wheel::A, 999).validate_for(&pair).unwrap_err();
+        let text = e.to_string();
+        assert!(
+            text.contains("`tooth` = 999") && text.contains("teeth"),
+            "{text}"
+        );
+        let healthy = DamagedTooth::new(Box::new(damaged(Wheel::B, 999)), Wheel::A, 0, 0.6);
+        let e = healthy
+            .unwrap()
+            .validate_for(&pair)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("`healthy.tooth` = 999"), "{e}");
     }
 
     #[test]

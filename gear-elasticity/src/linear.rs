@@ -1,7 +1,8 @@
 //! Linear mesh stiffness and damping per unit face width.
 
+use gear_core::bounds::{DAMPING_PER_WIDTH, STIFFNESS_PER_WIDTH};
 use gear_core::catalogue::StiffnessLawEntry;
-use gear_core::{require_non_negative, Compression, GearError, StiffnessLaw, StiffnessParts};
+use gear_core::{Compression, GearError, StiffnessLaw, StiffnessParts};
 use serde::{Deserialize, Serialize};
 
 /// Linear mesh stiffness and damping proportional to the face width b:
@@ -67,8 +68,8 @@ impl StiffnessLaw for Linear {
     }
 
     fn validate(&self) -> Result<(), GearError> {
-        require_non_negative("stiffness_per_width", self.stiffness_per_width)?;
-        require_non_negative("damping_per_width", self.damping_per_width)?;
+        STIFFNESS_PER_WIDTH.check("stiffness_per_width", self.stiffness_per_width)?;
+        DAMPING_PER_WIDTH.check("damping_per_width", self.damping_per_width)?;
         Ok(())
     }
 }

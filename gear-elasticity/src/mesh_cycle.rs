@@ -2,6 +2,7 @@
 
 use std::f64::consts::TAU;
 
+use gear_core::bounds::{DAMPING_PER_WIDTH, STIFFNESS_PER_WIDTH};
 use gear_core::catalogue::StiffnessLawEntry;
 use gear_core::{
     require_finite, require_non_negative, require_positive, Compression, GearError, MeshGeometry,
@@ -164,9 +165,9 @@ impl StiffnessLaw for MeshCycle {
     }
 
     fn validate(&self) -> Result<(), GearError> {
-        require_non_negative("mean_stiffness_per_width", self.mean_stiffness_per_width)?;
+        STIFFNESS_PER_WIDTH.check("mean_stiffness_per_width", self.mean_stiffness_per_width)?;
         require_positive("single_to_double", self.single_to_double)?;
-        require_non_negative("damping_per_width", self.damping_per_width)?;
+        DAMPING_PER_WIDTH.check("damping_per_width", self.damping_per_width)?;
         require_non_negative("smoothing", self.smoothing)?;
         require_finite("phase", self.phase)?;
         Ok(())

@@ -1,5 +1,6 @@
 //! Load-dependent (stiffening) mesh stiffness: a power law below a knee, linear above it.
 
+use gear_core::bounds::{DAMPING_PER_WIDTH, STIFFNESS_PER_WIDTH};
 use gear_core::catalogue::StiffnessLawEntry;
 use gear_core::{require_non_negative, Compression, GearError, StiffnessLaw, StiffnessParts};
 use serde::{Deserialize, Serialize};
@@ -99,8 +100,8 @@ impl StiffnessLaw for Nonlinear {
     }
 
     fn validate(&self) -> Result<(), GearError> {
-        require_non_negative("stiffness_per_width", self.stiffness_per_width)?;
-        require_non_negative("damping_per_width", self.damping_per_width)?;
+        STIFFNESS_PER_WIDTH.check("stiffness_per_width", self.stiffness_per_width)?;
+        DAMPING_PER_WIDTH.check("damping_per_width", self.damping_per_width)?;
         require_non_negative("knee", self.knee)?;
         if !(self.exponent.is_finite() && self.exponent >= 1.0) {
             return Err(invalid("exponent", self.exponent, "finite and >= 1"));

@@ -1,7 +1,7 @@
 //! Measured or computed force–deformation curve, interpolated linearly.
 
 use gear_core::catalogue::StiffnessLawEntry;
-use gear_core::{require_non_negative, Compression, GearError, StiffnessLaw, StiffnessParts};
+use gear_core::{Compression, GearError, StiffnessLaw, StiffnessParts};
 use serde::{Deserialize, Serialize};
 
 use crate::invalid;
@@ -79,7 +79,7 @@ impl StiffnessLaw for Table {
     }
 
     fn validate(&self) -> Result<(), GearError> {
-        require_non_negative("damping_per_width", self.damping_per_width)?;
+        gear_core::bounds::DAMPING_PER_WIDTH.check("damping_per_width", self.damping_per_width)?;
         if self.points.len() < 2 {
             return Err(invalid(
                 "points",
@@ -184,7 +184,7 @@ mod tests {
             (
                 Table::new(vec![[1e-6, 0.0], [2e-6, 1.0]], 0.0),
                 "points[0].deformation",
-                "0.000001",
+                "1e-6",
             ),
             (
                 Table::new(vec![[0.0, 5.0], [2e-6, 10.0]], 0.0),
@@ -194,7 +194,7 @@ mod tests {
             (
                 Table::new(vec![[0.0, 0.0], [2e-6, 10.0], [2e-6, 20.0]], 0.0),
                 "points[2].deformation",
-                "0.000002",
+                "2e-6",
             ),
             (
                 Table::new(vec![[0.0, 0.0], [2e-6, 10.0], [3e-6, 9.0]], 0.0),

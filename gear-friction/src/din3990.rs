@@ -1,5 +1,6 @@
 //! Mean coefficient of friction after DIN 3990-4 / ISO/TR 13989-2.
 
+use gear_core::bounds::HOLD_SUM_VELOCITY;
 use gear_core::catalogue::FrictionLawEntry;
 use gear_core::{require_positive, FrictionLaw, GearError, MeshState};
 use serde::{Deserialize, Serialize};
@@ -138,9 +139,9 @@ impl FrictionLaw for Din3990 {
         require_positive("roughness", self.roughness)?;
         require_positive("lubricant", self.lubricant.factor())?;
         require_positive("load_factor", self.load_factor)?;
-        require_positive("minimum_sum_velocity", self.minimum_sum_velocity)?;
+        HOLD_SUM_VELOCITY.check("minimum_sum_velocity", self.minimum_sum_velocity)?;
         if let Some(v) = self.static_sum_velocity {
-            require_positive("static_sum_velocity", v)?;
+            HOLD_SUM_VELOCITY.check("static_sum_velocity", v)?;
         }
         Ok(())
     }

@@ -98,7 +98,8 @@ impl FrictionLaw for NiemannWinter {
         require_positive("viscosity", self.viscosity)?;
         require_positive("roughness", self.roughness)?;
         require_positive("lubricant_factor", self.lubricant_factor)?;
-        require_positive("minimum_sum_velocity", self.minimum_sum_velocity)?;
+        gear_core::bounds::HOLD_SUM_VELOCITY
+            .check("minimum_sum_velocity", self.minimum_sum_velocity)?;
         Ok(())
     }
 }

@@ -1,7 +1,7 @@
 //! The event-free regularised friction of the paper's Eq. (1).
 
 use gear_core::catalogue::FrictionLawEntry;
-use gear_core::{require_non_negative, require_positive, FrictionLaw, GearError, MeshState};
+use gear_core::{require_non_negative, FrictionLaw, GearError, MeshState};
 use serde::{Deserialize, Serialize};
 
 use crate::MeshLosses;
@@ -51,7 +51,7 @@ impl FrictionLaw for Regularized {
 
     fn validate(&self) -> Result<(), GearError> {
         require_non_negative("mu", self.mu)?;
-        require_positive("reference_speed", self.reference_speed)?;
+        gear_core::bounds::VELOCITY_SCALE.check("reference_speed", self.reference_speed)?;
         Ok(())
     }
 }

@@ -2,7 +2,7 @@
 //! the regularisation of the paper's Eq. (1) applied to every law.
 
 use gear_core::catalogue::FrictionLawEntry;
-use gear_core::{require_positive, FrictionLaw, GearError, MeshState};
+use gear_core::{FrictionLaw, GearError, MeshState};
 use serde::{Deserialize, Serialize};
 
 use crate::FixedEfficiency;
@@ -68,7 +68,7 @@ impl FrictionLaw for Smoothed {
 
     fn validate(&self) -> Result<(), GearError> {
         self.base.validate()?;
-        require_positive("reference_speed", self.reference_speed)?;
+        gear_core::bounds::VELOCITY_SCALE.check("reference_speed", self.reference_speed)?;
         Ok(())
     }
 }

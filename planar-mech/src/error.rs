@@ -1,6 +1,6 @@
 //! Errors of model building and simulation.
 
-use gear_core::GearError;
+use gear_core::{GearError, Number};
 use thiserror::Error;
 
 use crate::run::Event;
@@ -9,7 +9,7 @@ use crate::run::Event;
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum ModelError {
     /// A numeric parameter is outside its admissible range (or NaN).
-    #[error("invalid parameter `{field}` = {value}: must be {requirement}")]
+    #[error("invalid parameter `{field}` = {}: must be {requirement}", Number(*.value))]
     InvalidParameter {
         /// Dotted name of the parameter, e.g. `planet.mass`.
         field: String,
@@ -178,7 +178,7 @@ impl std::fmt::Display for SolverContext {
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum SimulationError {
     /// Invalid solver options.
-    #[error("invalid option `{field}` = {value}: must be {requirement}")]
+    #[error("invalid option `{field}` = {}: must be {requirement}", Number(*.value))]
     InvalidOption {
         /// The option's name.
         field: &'static str,

@@ -67,9 +67,10 @@ pub use error::{ElementError, LinearError, ModelError, NonFinite, SimulationErro
 pub use linear::{Linearisation, OperatingPoint};
 pub use model::{Model, ModelBuilder};
 pub use run::{Event, Run, Statistics};
-pub use signal::Signal;
+pub use signal::{Signal, SIGNAL_FREQUENCY, SIGNAL_MAGNITUDE};
 pub use simulation::{
-    operating_points, simulate, simulate_with, Control, Method, SimulationOptions,
+    operating_points, simulate, simulate_with, Control, Method, SimulationOptions, END_TIME,
+    RELATIVE_TOLERANCE, TIME_RESOLUTION,
 };
 pub use system::Dynamics;
 pub use tree::{Anchor, BodyTable, FrameState, Kinematics};

@@ -2,7 +2,33 @@
 
 use serde::{Deserialize, Serialize};
 
+use gear_core::Bound;
+
 use crate::error::ModelError;
+
+/// The largest magnitude of a signal's value, in its unit.
+pub const SIGNAL_MAGNITUDE: Bound = Bound {
+    min: -1e9,
+    max: 1e9,
+    requirement: "finite and within ±1e9 in the signal's unit (N·m, N, rad/s, rad, m): no \
+                  drive's torque, force, speed or travel comes near it, and beyond it the \
+                  integrator's steps shrink to nothing",
+};
+
+/// The largest frequency of a sine signal, Hz.
+pub const SIGNAL_FREQUENCY: Bound = Bound {
+    min: -1e5,
+    max: 1e5,
+    requirement: "within ±1e5 Hz: above every excitation of a gear drive (mesh frequencies \
+                  z·n stay below 20 kHz), and the integrator would resolve each period",
+};
+
+/// Any finite number (times, phases).
+const FINITE: Bound = Bound {
+    min: f64::MIN,
+    max: f64::MAX,
+    requirement: "finite",
+};
 
 /// A scalar function of time, with its first and second derivatives.
 ///
@@ -124,24 +150,26 @@ impl Signal {
         }
     }
 
-    /// Checks every number; `field` prefixes the names in errors.
+    /// Checks every number — values within [`SIGNAL_MAGNITUDE`], frequencies within
+    /// [`SIGNAL_FREQUENCY`], times finite; `field` prefixes the names in errors.
     pub fn validate(&self, field: &str) -> Result<(), ModelError> {
-        let finite = |name: &str, v: f64| {
-            if v.is_finite() {
-                Ok(())
-            } else {
-                Err(ModelError::invalid(format!("{field}.{name}"), v, "finite"))
-            }
+        let check = |bound: Bound, name: &str, v: f64| {
+            bound
+                .check(name, v)
+                .map(|_| ())
+                .map_err(|_| ModelError::invalid(format!("{field}.{name}"), v, bound.requirement))
         };
+        let magnitude = |name: &str, v: f64| check(SIGNAL_MAGNITUDE, name, v);
+        let finite = |name: &str, v: f64| check(FINITE, name, v);
         match self {
-            Signal::Constant { value } => finite("value", *value),
+            Signal::Constant { value } => magnitude("value", *value),
             Signal::Step {
                 height,
                 offset,
                 start_time,
             } => {
-                finite("height", *height)?;
-                finite("offset", *offset)?;
+                magnitude("height", *height)?;
+                magnitude("offset", *offset)?;
                 finite("start_time", *start_time)
             }
             Signal::Ramp {
@@ -150,8 +178,8 @@ impl Signal {
                 offset,
                 start_time,
             } => {
-                finite("height", *height)?;
-                finite("offset", *offset)?;
+                magnitude("height", *height)?;
+                magnitude("offset", *offset)?;
                 finite("start_time", *start_time)?;
                 if duration.is_finite() && *duration > 0.0 {
                     Ok(())
@@ -170,10 +198,10 @@ impl Signal {
                 offset,
                 start_time,
             } => {
-                finite("amplitude", *amplitude)?;
-                finite("frequency", *frequency)?;
+                magnitude("amplitude", *amplitude)?;
+                check(SIGNAL_FREQUENCY, "frequency", *frequency)?;
                 finite("phase", *phase)?;
-                finite("offset", *offset)?;
+                magnitude("offset", *offset)?;
                 finite("start_time", *start_time)
             }
             Signal::Table { points } => {
@@ -186,7 +214,7 @@ impl Signal {
                 }
                 for (i, p) in points.iter().enumerate() {
                     finite(&format!("points[{i}].t"), p[0])?;
-                    finite(&format!("points[{i}].y"), p[1])?;
+                    magnitude(&format!("points[{i}].y"), p[1])?;
                     if i > 0 && p[0] <= points[i - 1][0] {
                         return Err(ModelError::invalid(
                             format!("{field}.points[{i}].t"),

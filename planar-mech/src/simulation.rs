@@ -8,6 +8,7 @@ use diffsol::{
     NalgebraLU, NalgebraMat, NalgebraVec, OdeBuilder, OdeEquations, OdeSolverMethod,
     OdeSolverStopReason, Vector,
 };
+use gear_core::Bound;
 use serde::{Deserialize, Serialize};
 
 use crate::body::Motion;
@@ -83,25 +84,60 @@ impl SimulationOptions {
         }
     }
 
-    fn validate(&self) -> Result<(), SimulationError> {
-        let positive = |field: &'static str, value: f64| {
-            if value.is_finite() && value > 0.0 {
-                Ok(())
-            } else {
-                Err(SimulationError::InvalidOption {
+    /// Checks every option ([`END_TIME`], [`RELATIVE_TOLERANCE`], the others finite and > 0);
+    /// the error names the option. [`simulate`] calls it first.
+    pub fn validate(&self) -> Result<(), SimulationError> {
+        let check = |field: &'static str, value: f64, bound: Bound| {
+            bound
+                .check(field, value)
+                .map(|_| ())
+                .map_err(|_| SimulationError::InvalidOption {
                     field,
                     value,
-                    requirement: "finite and > 0",
+                    requirement: bound.requirement,
                 })
-            }
         };
-        positive("end_time", self.end_time)?;
-        positive("output_interval", self.output_interval)?;
-        positive("rtol", self.rtol)?;
-        positive("atol", self.atol)?;
-        positive("initial_step", self.initial_step)?;
-        positive("chatter_window", self.chatter_window)
+        let positive = Bound {
+            min: f64::MIN_POSITIVE,
+            max: f64::MAX,
+            requirement: "finite and > 0",
+        };
+        check("end_time", self.end_time, END_TIME)?;
+        check("output_interval", self.output_interval, positive)?;
+        check("rtol", self.rtol, RELATIVE_TOLERANCE)?;
+        check("atol", self.atol, positive)?;
+        check("initial_step", self.initial_step, positive)?;
+        check("chatter_window", self.chatter_window, positive)
     }
+}
+
+/// The simulated time of a run, s.
+pub const END_TIME: Bound = Bound {
+    min: f64::MIN_POSITIVE,
+    max: 1e5,
+    requirement: "> 0 and at most 1e5 s (about a day): a tooth-level model resolves mesh \
+                  vibrations of 0.1 ms, so a day of it is 1e9 steps or more; longer spans are \
+                  duty cycles for a reduced model",
+};
+
+/// The relative tolerance of a run.
+pub const RELATIVE_TOLERANCE: Bound = Bound {
+    min: 1e-13,
+    max: 0.1,
+    requirement: "in [1e-13, 0.1]: above 0.1 the result has no correct digit; below 1e-13 \
+                  the error test asks for less than the round-off of the states (2.2e-16 \
+                  times the growth of the errors)",
+};
+
+/// Times closer together than this (relative to the end time, at least 1 s) are one time:
+/// signal breakpoints and stops that close to each other, to t = 0, to the end or to an event
+/// just located are merged. 1e-12 is thousands of round-offs of the time (2.2e-16 · t) and far
+/// below any time constant of a drive (the stiffest mesh vibrates at ≈ 10 µs).
+pub const TIME_RESOLUTION: f64 = 1e-12;
+
+/// The time resolution of a run to `end`, s.
+fn time_resolution(end: f64) -> f64 {
+    TIME_RESOLUTION * end.max(1.0)
 }
 
 /// What a run's monitor tells the simulation after each accepted step.
@@ -331,63 +367,68 @@ where
     loop {
         let t_now = solver.state().t;
         let stop = stops.last().map_or(end, |s| s.time);
-        solver
-            .set_stop_time(stop)
-            .map_err(|e| fail(system, &recorder.run.events, t_now, e.to_string()))?;
-        let reached = loop {
-            let reason = solver.step().map_err(|e| {
-                fail(
-                    system,
-                    &recorder.run.events,
-                    solver.state().t,
-                    e.to_string(),
-                )
-            })?;
-            // An accepted step: a non-finite wrench on the way was recovered from.
-            system.borrow_mut().non_finite = None;
-            if let Control::Stop(reason) = monitor(solver.state().t) {
-                return Err(SimulationError::Stopped {
-                    time: solver.state().t,
-                    reason,
-                });
-            }
-            if let Some(f) = system.borrow_mut().failure.take() {
-                return Err(SimulationError::Element {
-                    time: f.time,
-                    element: f.element,
-                    mode: f.mode,
-                    cause: f.cause,
-                });
-            }
-            match reason {
-                OdeSolverStopReason::InternalTimestep => {
-                    let t = solver.state().t;
-                    while next_grid <= grid_count && grid(next_grid) <= t {
-                        let y = solver
-                            .interpolate(grid(next_grid))
-                            .map_err(|e| fail(system, &recorder.run.events, t, e.to_string()))?;
-                        recorder.sample(system, grid(next_grid), y.batch_as_slice(0));
-                        next_grid += 1;
-                    }
+        // A stop within the time resolution after an event is reached already.
+        let reached = if stop < end && stop - t_now <= time_resolution(end) {
+            t_now
+        } else {
+            solver
+                .set_stop_time(stop)
+                .map_err(|e| fail(system, &recorder.run.events, t_now, e.to_string()))?;
+            loop {
+                let reason = solver.step().map_err(|e| {
+                    fail(
+                        system,
+                        &recorder.run.events,
+                        solver.state().t,
+                        e.to_string(),
+                    )
+                })?;
+                // An accepted step: a non-finite wrench on the way was recovered from.
+                system.borrow_mut().non_finite = None;
+                if let Control::Stop(reason) = monitor(solver.state().t) {
+                    return Err(SimulationError::Stopped {
+                        time: solver.state().t,
+                        reason,
+                    });
                 }
-                OdeSolverStopReason::TstopReached => break solver.state().t,
-                OdeSolverStopReason::RootFound(t_root, _) => {
-                    while next_grid <= grid_count && grid(next_grid) < t_root {
-                        let y = solver.interpolate(grid(next_grid)).map_err(|e| {
+                if let Some(f) = system.borrow_mut().failure.take() {
+                    return Err(SimulationError::Element {
+                        time: f.time,
+                        element: f.element,
+                        mode: f.mode,
+                        cause: f.cause,
+                    });
+                }
+                match reason {
+                    OdeSolverStopReason::InternalTimestep => {
+                        let t = solver.state().t;
+                        while next_grid <= grid_count && grid(next_grid) <= t {
+                            let y = solver.interpolate(grid(next_grid)).map_err(|e| {
+                                fail(system, &recorder.run.events, t, e.to_string())
+                            })?;
+                            recorder.sample(system, grid(next_grid), y.batch_as_slice(0));
+                            next_grid += 1;
+                        }
+                    }
+                    OdeSolverStopReason::TstopReached => break solver.state().t,
+                    OdeSolverStopReason::RootFound(t_root, _) => {
+                        while next_grid <= grid_count && grid(next_grid) < t_root {
+                            let y = solver.interpolate(grid(next_grid)).map_err(|e| {
+                                fail(system, &recorder.run.events, t_root, e.to_string())
+                            })?;
+                            recorder.sample(system, grid(next_grid), y.batch_as_slice(0));
+                            next_grid += 1;
+                        }
+                        solver.state_mut_back(t_root).map_err(|e| {
                             fail(system, &recorder.run.events, t_root, e.to_string())
                         })?;
-                        recorder.sample(system, grid(next_grid), y.batch_as_slice(0));
-                        next_grid += 1;
+                        let mut y = solver.state().y.clone_as_vec();
+                        recorder.sample(system, t_root, &y);
+                        let changed = system.borrow_mut().update_modes(t_root, &mut y);
+                        recorder.log_events(system, t_root, changed, options)?;
+                        restart(&mut solver, system, t_root, &y);
+                        recorder.sample(system, t_root, &y);
                     }
-                    solver
-                        .state_mut_back(t_root)
-                        .map_err(|e| fail(system, &recorder.run.events, t_root, e.to_string()))?;
-                    let mut y = solver.state().y.clone_as_vec();
-                    recorder.sample(system, t_root, &y);
-                    let changed = system.borrow_mut().update_modes(t_root, &mut y);
-                    recorder.log_events(system, t_root, changed, options)?;
-                    restart(&mut solver, system, t_root, &y);
-                    recorder.sample(system, t_root, &y);
                 }
             }
         };
@@ -524,7 +565,8 @@ impl Recorder {
 }
 
 impl Dynamics {
-    /// Sorted, distinct signal breakpoints in (0, end) of all elements and motions.
+    /// Sorted signal breakpoints in (0, end) of all elements and motions, those closer than
+    /// the time resolution to 0, to the end or to the one before merged.
     fn breakpoints(&self, end: f64) -> Vec<f64> {
         let mut b: Vec<f64> = self
             .model
@@ -540,9 +582,10 @@ impl Dynamics {
                 b.extend(signal.breakpoints());
             }
         }
-        b.retain(|&t| t > 0.0 && t < end);
+        let resolution = time_resolution(end);
+        b.retain(|&t| t >= resolution && t <= end - resolution);
         b.sort_by(f64::total_cmp);
-        b.dedup();
+        b.dedup_by(|later, kept| *later - *kept < resolution);
         b
     }
 }

@@ -148,7 +148,7 @@ fn gear_parameters() {
         .with_backlash(-1e-6)
         .unwrap_err()
         .to_string();
-    assert!(e.contains("backlash") && e.contains("-0.000001"), "{e}");
+    assert!(e.contains("backlash") && e.contains("-1e-6"), "{e}");
 }
 
 #[test]

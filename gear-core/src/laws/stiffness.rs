@@ -49,6 +49,13 @@ pub trait StiffnessLaw: DynClone + Debug + Send + Sync {
     fn validate(&self) -> Result<(), GearError> {
         Ok(())
     }
+
+    /// Checks the parameters against the pair the law acts in (a tooth number against the
+    /// wheel's teeth); the contact calls it when it is validated. Errors name the field and
+    /// the value.
+    fn validate_for(&self, _pair: &PairConstants) -> Result<(), GearError> {
+        Ok(())
+    }
 }
 
 dyn_clone::clone_trait_object!(StiffnessLaw);
