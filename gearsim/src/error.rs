@@ -82,6 +82,9 @@ pub enum GearsimError {
     },
     /// The simulation fails (exit code 1).
     Simulation(String),
+    /// A linear analysis cannot be made: an unknown input or output or a bad option (exit
+    /// code 2), or a failed run or eigen-decomposition (exit code 1).
+    Linear(planar_mech::LinearError),
     /// A catalogued law's default cannot be serialised (exit code 1; a bug of that law).
     Catalogue(String),
     /// The results cannot be written (exit code 1).
@@ -103,6 +106,12 @@ impl GearsimError {
             | GearsimError::Result(_)
             | GearsimError::UnknownLaw { .. }
             | GearsimError::AmbiguousLaw { .. } => EXIT_INPUT,
+            GearsimError::Linear(e) => match e {
+                planar_mech::LinearError::UnknownInput { .. }
+                | planar_mech::LinearError::UnknownOutput { .. }
+                | planar_mech::LinearError::InvalidOption { .. } => EXIT_INPUT,
+                _ => EXIT_RUN,
+            },
             GearsimError::Simulation(_)
             | GearsimError::Catalogue(_)
             | GearsimError::Write { .. } => EXIT_RUN,
@@ -142,6 +151,7 @@ impl fmt::Display for GearsimError {
             GearsimError::Write { file, source } => {
                 write!(f, "cannot write {}: {source}", file.display())
             }
+            GearsimError::Linear(e) => write!(f, "{e}"),
         }
     }
 }
@@ -153,6 +163,12 @@ impl std::error::Error for GearsimError {
             GearsimError::File(e) => Some(e),
             _ => None,
         }
+    }
+}
+
+impl From<planar_mech::LinearError> for GearsimError {
+    fn from(e: planar_mech::LinearError) -> Self {
+        GearsimError::Linear(e)
     }
 }
 

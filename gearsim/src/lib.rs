@@ -27,9 +27,11 @@
 //! ```
 #![deny(missing_docs)]
 
+pub mod analysis;
 pub mod catalogue;
 pub mod cli;
 pub mod error;
+pub mod fuzz;
 pub mod model;
 pub mod plot;
 pub mod result;

@@ -68,8 +68,12 @@ pub fn write(
     Ok(path)
 }
 
-/// Writes `path` through `write` on a temporary sibling, then renames it into place.
-fn atomic(path: &Path, write: impl FnOnce(&Path) -> std::io::Result<()>) -> std::io::Result<()> {
+/// Writes `path` through `write` on a temporary sibling, then renames it into place (a
+/// reader sees the previous file or the complete new one).
+pub fn atomic(
+    path: &Path,
+    write: impl FnOnce(&Path) -> std::io::Result<()>,
+) -> std::io::Result<()> {
     let name = path
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())
