@@ -53,6 +53,9 @@ pub enum Command {
         /// Result file format.
         #[arg(long, value_enum, default_value_t = Format::Csv)]
         format: Format,
+        /// Stop the run (exit code 1, no result) after this many seconds of wall time.
+        #[arg(long, value_name = "SECONDS", value_parser = super::monitor::wall_limit)]
+        wall_limit: Option<f64>,
     },
     /// Checks a model file and prints the model it describes: bodies, elements, channels.
     Check {
@@ -88,6 +91,58 @@ pub enum Command {
         /// Shortened runs (the study's `quick_end_time`).
         #[arg(long)]
         quick: bool,
+    },
+    /// The modes at an operating point: frequencies, damping, where they live (CSV, JSON,
+    /// figure).
+    Modes {
+        /// The model file.
+        model: PathBuf,
+        /// The operating point: the state a run reaches at this time, s (0: the initial one).
+        #[arg(long, default_value_t = 0.0)]
+        at: f64,
+        /// Directory for `<stem>_modes.csv|json|png|svg`.
+        #[arg(long, default_value = "out")]
+        out: PathBuf,
+    },
+    /// The Campbell diagram: modes at the times a channel reaches given values along the
+    /// model's run, with every mesh's excitation orders and their crossings.
+    Campbell {
+        /// The model file.
+        model: PathBuf,
+        /// The channel that sets the operating points (e.g. `chassis.vx`).
+        #[arg(long)]
+        channel: String,
+        /// Its values `A:B:N` (N points from A to B).
+        #[arg(long, value_parser = super::analysis::parse_range)]
+        speeds: (f64, f64, usize),
+        /// Modes and orders above this frequency are left out, Hz.
+        #[arg(long, default_value_t = 200.0)]
+        max_frequency: f64,
+        /// Directory for `<stem>_campbell.csv`, `_campbell_crossings.csv` and the figure.
+        #[arg(long, default_value = "out")]
+        out: PathBuf,
+    },
+    /// The frequency response (Bode) from an element input to a channel at an operating
+    /// point.
+    Bode {
+        /// The model file.
+        model: PathBuf,
+        /// The input (an applied load's `<name>.tau` / `<name>.f`, a motor's
+        /// `<name>.tau_ref`).
+        #[arg(long)]
+        input: String,
+        /// The output channel.
+        #[arg(long)]
+        output: String,
+        /// The operating point's time, s.
+        #[arg(long, default_value_t = 0.0)]
+        at: f64,
+        /// Frequencies `A:B:N`, Hz, logarithmically spaced.
+        #[arg(long, default_value = "0.5:200:400", value_parser = super::analysis::parse_range)]
+        frequencies: (f64, f64, usize),
+        /// Directory for `<stem>_bode.csv` and the figure.
+        #[arg(long, default_value = "out")]
+        out: PathBuf,
     },
     /// Plots channels of a CSV result (PNG and SVG), one panel per unit.
     Plot {

@@ -4,13 +4,16 @@
 //! ```text
 //! gearsim laws                                   # every friction, stiffness, forcing and tyre law
 //! gearsim template din3990 [--kind friction]     # a default instance in the model-file format
-//! gearsim run MODEL.json|MODEL.toml --out DIR [--format csv|mat]
+//! gearsim run MODEL.json|MODEL.toml --out DIR [--format csv|mat] [--wall-limit SECONDS]
 //! gearsim check MODEL                            # build without simulating: bodies, elements, channels
 //! gearsim channels RESULT.csv                    # the channels with units
 //! gearsim model RESULT.csv                       # the resolved model that produced the result
 //! gearsim plot RESULT.csv --channels a,b [--from T0 --to T1] --out fig.png
 //! gearsim sweep STUDY --out DIR [--shard I/N] [--quick]   # a design study (docs/sweeps.md)
 //! gearsim sweep merge DIR… --out DIR                      # join shards
+//! gearsim modes MODEL [--at T] --out DIR                  # modes at an operating point
+//! gearsim campbell MODEL --channel C --speeds A:B:N --out DIR   # modes along a run, orders
+//! gearsim bode MODEL --input I --output O [--at T] --out DIR    # frequency response
 //! ```
 //!
 //! Exit codes: 0 on success, 2 for wrong input (a bad model file, an unknown law name, bad
@@ -29,9 +32,11 @@
 //! }
 //! ```
 
+mod analysis;
 mod args;
 mod inspect;
 mod laws;
+mod monitor;
 mod run;
 mod sweep;
 mod template;
@@ -56,8 +61,29 @@ pub fn execute(cli: Cli) -> ExitCode {
     let result = match cli.command {
         Command::Laws => Ok(laws::listing()),
         Command::Template { law, kind } => template::template(&law, kind),
-        Command::Run { model, out, format } => run::run(&model, &out, format),
+        Command::Run {
+            model,
+            out,
+            format,
+            wall_limit,
+        } => run::run(&model, &out, format, wall_limit),
         Command::Check { model } => run::check(&model),
+        Command::Modes { model, at, out } => analysis::modes(&model, at, &out),
+        Command::Campbell {
+            model,
+            channel,
+            speeds,
+            max_frequency,
+            out,
+        } => analysis::campbell(&model, &channel, speeds, max_frequency, &out),
+        Command::Bode {
+            model,
+            input,
+            output,
+            at,
+            frequencies,
+            out,
+        } => analysis::bode(&model, &input, &output, at, frequencies, &out),
         Command::Channels { result } => inspect::channels(&result),
         Command::Model { result } => inspect::model(&result),
         Command::Sweep {

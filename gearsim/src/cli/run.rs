@@ -4,6 +4,7 @@ use std::fmt::Write;
 use std::path::Path;
 use std::time::Instant;
 
+use super::monitor::RunMonitor;
 use crate::error::GearsimError;
 use crate::model::LoadedModel;
 use crate::result::{write, Format, Provenance};
@@ -18,15 +19,25 @@ fn stem(path: &Path) -> String {
 
 /// Reads the model, simulates it, writes `out/<model stem>.<csv|mat>` with its provenance
 /// and returns the report: simulated and wall time, rows, events, solver statistics and the
-/// file. A model that fails removes a previous result of the same name, so no stale result
+/// file. Progress shows on stderr ([`RunMonitor`]); a run longer than `wall_limit` seconds
+/// stops. A model that fails removes a previous result of the same name, so no stale result
 /// looks current.
-pub fn run(model: &Path, out: &Path, format: Format) -> Result<String, GearsimError> {
+pub fn run(
+    model: &Path,
+    out: &Path,
+    format: Format,
+    wall_limit: Option<f64>,
+) -> Result<String, GearsimError> {
     let loaded = LoadedModel::read(model)?;
     let resolved = loaded.resolved()?;
     let stem = stem(model);
     let target = out.join(format!("{stem}.{}", format.extension()));
     let started = Instant::now();
-    let run = match loaded.run() {
+    let end = loaded.model.simulation.end_time;
+    let mut monitor = RunMonitor::new(&stem, end, wall_limit);
+    let run = loaded.run_with(&mut |t| monitor.check(t));
+    monitor.finish();
+    let run = match run {
         Ok(run) => run,
         Err(e) => {
             let _ = std::fs::remove_file(&target);
@@ -41,7 +52,6 @@ pub fn run(model: &Path, out: &Path, format: Format) -> Result<String, GearsimEr
             file: target.clone(),
             source,
         })?;
-    let end = loaded.model.simulation.end_time;
     let mut report = String::new();
     let _ = writeln!(
         report,
