@@ -24,7 +24,9 @@ pub mod simulation;
 
 use std::path::Path;
 
-use planar_mech::{simulate_with, BodySpec, Control, Model, ModelBuilder, ModelError, Run};
+use planar_mech::{
+    simulate_with, BodySpec, Control, Model, ModelBuilder, ModelError, Run, SimulationError,
+};
 use serde::{Deserialize, Serialize};
 
 pub use component::ComponentSpec;
@@ -178,6 +180,13 @@ impl LoadedModel {
         let channels = &self.model.output.channels;
         let known: Vec<String> = model.channels().into_iter().map(|(n, _)| n).collect();
         let options = self.model.simulation.resolve();
+        options.validate().map_err(|e| match &e {
+            SimulationError::InvalidOption { field, .. } => self.error(
+                &FieldPath::root().key("simulation").key(field),
+                e.to_string(),
+            ),
+            _ => GearsimError::Simulation(e.to_string()),
+        })?;
         let rows = options.end_time / options.output_interval + 1.0;
         let columns = if channels.is_empty() {
             known.len()
