@@ -187,33 +187,98 @@ fn run(
     monitor: &mut dyn FnMut(f64) -> Control,
     snapshots: &[f64],
 ) -> Result<(Run, Vec<OperatingPoint>), SimulationError> {
+    let system = Dynamics::new(model);
+    let x0 = system.initial_state();
+    run_from(system, 0.0, x0, options, monitor, snapshots)
+}
+
+impl OperatingPoint {
+    /// Continues the run from this point to time `to` (s) — events, mode switches and signal
+    /// breakpoints included, tolerances and output interval from `options` (its end time is
+    /// ignored) — and moves the point there. The modes are first made consistent at the
+    /// point (an input changed since may break a stuck element loose). Returns the samples
+    /// from this point's time to `to`; on an error the point is left as it was. A
+    /// co-simulation step is `set_input` then `advance`.
+    pub fn advance(
+        &mut self,
+        to: f64,
+        options: &SimulationOptions,
+    ) -> Result<Run, SimulationError> {
+        if !(to.is_finite() && to > self.time) {
+            return Err(SimulationError::InvalidOption {
+                field: "to",
+                value: to,
+                requirement: "finite and later than the operating point",
+            });
+        }
+        let options = SimulationOptions {
+            end_time: to,
+            ..options.clone()
+        };
+        let system = self.dynamics.clone();
+        let (run, mut points) = run_from(
+            system,
+            self.time,
+            self.state.clone(),
+            &options,
+            &mut |_| Control::Continue,
+            &[to],
+        )?;
+        if let Some(point) = points.pop() {
+            *self = point;
+        }
+        Ok(run)
+    }
+
+    /// The inputs of the model (see [`Dynamics::inputs`]).
+    pub fn inputs(&self) -> Vec<(String, &'static str)> {
+        self.dynamics.inputs()
+    }
+
+    /// Sets input `k` (numbered as in [`OperatingPoint::inputs`]) to `value` from now on;
+    /// false when there is no such input.
+    pub fn set_input(&mut self, k: usize, value: f64) -> bool {
+        self.dynamics.set_input(k, value)
+    }
+}
+
+/// Runs `system` from state `x0` at time `t0` to `options.end_time`, taking operating points
+/// at `snapshots`.
+fn run_from(
+    system: Dynamics,
+    t0: f64,
+    x0: Vec<f64>,
+    options: &SimulationOptions,
+    monitor: &mut dyn FnMut(f64) -> Control,
+    snapshots: &[f64],
+) -> Result<(Run, Vec<OperatingPoint>), SimulationError> {
     options.validate()?;
-    let system = RefCell::new(Dynamics::new(model));
-    let (n, x0, roots) = {
+    let system = RefCell::new(system);
+    let (n, roots) = {
         let s = system.borrow();
-        (s.state_count(), s.initial_state(), s.guard_count())
+        (s.state_count(), s.guard_count())
     };
     // Consistent initial modes (a mesh at rest may be stuck, or slide at once): logged as
-    // events at t = 0 with a row before and after, as Dymola does.
+    // events at the start with a row before and after, as Dymola does.
     let mut recorder = Recorder::new(&system.borrow());
     let mut x0 = x0;
-    recorder.sample(&system, 0.0, &x0);
-    system.borrow().check_channel_contract(0.0, &x0)?;
-    let changed = system.borrow_mut().update_modes(0.0, &mut x0);
+    recorder.sample(&system, t0, &x0);
+    system.borrow().check_channel_contract(t0, &x0)?;
+    let changed = system.borrow_mut().update_modes(t0, &mut x0);
     if changed.is_empty() {
         recorder.run.pop_row();
     } else {
-        recorder.log_events(&system, 0.0, changed, options)?;
+        recorder.log_events(&system, t0, changed, options)?;
     }
-    let initial_points = snapshots.iter().filter(|&&t| t <= 0.0);
+    let initial_points = snapshots.iter().filter(|&&t| t <= t0);
     let mut points: Vec<OperatingPoint> = initial_points
-        .map(|_| OperatingPoint::new(0.0, x0.clone(), system.borrow().clone()))
+        .map(|_| OperatingPoint::new(t0, x0.clone(), system.borrow().clone()))
         .collect();
     let end = options.end_time;
-    let stops = stop_list(system.borrow().breakpoints(end), snapshots, end);
+    let stops = stop_list(system.borrow().breakpoints(t0, end), snapshots, t0, end);
     let final_points = snapshots.iter().filter(|&&t| t >= end).count();
     let solver_error = |e: diffsol::error::DiffsolError| SimulationError::Solver {
-        time: 0.0,
+        time: t0,
         cause: e.to_string(),
         context: Box::new(SolverContext {
             non_finite: None,
@@ -222,7 +287,7 @@ fn run(
         }),
     };
     let mut problem = OdeBuilder::<Matrix>::new()
-        .t0(0.0)
+        .t0(t0)
         .rtol(options.rtol)
         .atol([options.atol])
         .h0(options.initial_step)
@@ -241,6 +306,7 @@ fn run(
         stops,
         points: &mut points,
         final_points,
+        start: t0,
     };
     let run = match options.method {
         Method::Bdf => drive(
@@ -276,8 +342,8 @@ struct Stop {
     snapshot: bool,
 }
 
-/// The stops in (0, end), latest first (the driver pops them).
-fn stop_list(breakpoints: Vec<f64>, snapshots: &[f64], end: f64) -> Vec<Stop> {
+/// The stops in (start, end), latest first (the driver pops them).
+fn stop_list(breakpoints: Vec<f64>, snapshots: &[f64], start: f64, end: f64) -> Vec<Stop> {
     let mut stops: Vec<Stop> = breakpoints
         .into_iter()
         .map(|time| Stop {
@@ -286,7 +352,7 @@ fn stop_list(breakpoints: Vec<f64>, snapshots: &[f64], end: f64) -> Vec<Stop> {
             snapshot: false,
         })
         .collect();
-    for &time in snapshots.iter().filter(|&&t| t > 0.0 && t < end) {
+    for &time in snapshots.iter().filter(|&&t| t > start && t < end) {
         match stops.iter_mut().find(|s| s.time == time) {
             Some(s) => s.snapshot = true,
             None => stops.push(Stop {
@@ -309,6 +375,8 @@ struct Driver<'m, 'p> {
     points: &'p mut Vec<OperatingPoint>,
     /// How many snapshots fall at or after the end time (taken there).
     final_points: usize,
+    /// The start time of the run, s (the output grid starts there).
+    start: f64,
 }
 
 /// The event loop over diffsol's `step()`.
@@ -323,13 +391,14 @@ where
     S: OdeSolverMethod<'a, Eqn>,
 {
     let end = options.end_time;
-    let grid_count = (end / options.output_interval).round() as usize;
+    let start = driver.start;
+    let grid_count = ((end - start) / options.output_interval).round() as usize;
     // The last grid point is the end time exactly (not n·Δt rounded).
     let grid = |i: usize| {
         if i >= grid_count {
             end
         } else {
-            (i as f64 * options.output_interval).min(end)
+            (start + i as f64 * options.output_interval).min(end)
         }
     };
     let Driver {
@@ -338,6 +407,7 @@ where
         mut stops,
         points,
         final_points,
+        ..
     } = driver;
     let mut next_grid = 0;
     let mut restarts = 0;
@@ -567,7 +637,7 @@ impl Recorder {
 impl Dynamics {
     /// Sorted signal breakpoints in (0, end) of all elements and motions, those closer than
     /// the time resolution to 0, to the end or to the one before merged.
-    fn breakpoints(&self, end: f64) -> Vec<f64> {
+    fn breakpoints(&self, start: f64, end: f64) -> Vec<f64> {
         let mut b: Vec<f64> = self
             .model
             .elements
@@ -583,7 +653,7 @@ impl Dynamics {
             }
         }
         let resolution = time_resolution(end);
-        b.retain(|&t| t >= resolution && t <= end - resolution);
+        b.retain(|&t| t >= start + resolution && t <= end - resolution);
         b.sort_by(f64::total_cmp);
         b.dedup_by(|later, kept| *later - *kept < resolution);
         b
