@@ -6,6 +6,7 @@
 //! that fails. A file that cannot be read or written raises `OSError` (`FileNotFoundError`
 //! where it does not exist).
 
+use gearsim::error::EXIT_INPUT;
 use gearsim::{FileError, GearsimError};
 use pyo3::exceptions::{PyException, PyFileNotFoundError, PyOSError};
 use pyo3::prelude::*;
@@ -45,14 +46,11 @@ pub fn to_py(e: GearsimError) -> PyErr {
                     PyOSError::new_err(args)
                 }
             }
-            GearsimError::Simulation(_) | GearsimError::Catalogue(_) => {
-                SimulationError::new_err(text)
-            }
             GearsimError::File(f) => model_error(py, text, Some(&f)),
-            GearsimError::UnknownFormat { .. }
-            | GearsimError::Result(_)
-            | GearsimError::UnknownLaw { .. }
-            | GearsimError::AmbiguousLaw { .. } => model_error(py, text, None),
+            // Wrong input (an unknown format, law or channel) or a run that fails, as
+            // gearsim's exit code classes them.
+            other if other.exit_code() == EXIT_INPUT => model_error(py, text, None),
+            _ => SimulationError::new_err(text),
         }
     })
 }

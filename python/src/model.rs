@@ -2,17 +2,19 @@
 //! validated and run.
 
 use std::path::PathBuf;
+use std::sync::atomic::Ordering;
 use std::time::Instant;
 
 use gearsim::model::LoadedModel;
 use gearsim::result::Provenance;
 use gearsim::source::Format;
+use planar_mech::Control;
 use pyo3::exceptions::{PyKeyError, PyValueError};
 use pyo3::prelude::*;
 use serde_json::Value;
 
 use crate::error::to_py;
-use crate::monitor::run_interruptible;
+use crate::monitor::interruptible;
 use crate::path::pointer;
 use crate::result::RunResult;
 
@@ -212,7 +214,16 @@ impl Model {
     fn run(&self, py: Python<'_>) -> PyResult<RunResult> {
         let resolved = self.loaded.resolved().map_err(to_py)?;
         let started = Instant::now();
-        let run = run_interruptible(py, &self.loaded)?;
+        let run = interruptible(py, |stop| {
+            self.loaded.run_with(&mut |_time| {
+                if stop.load(Ordering::Relaxed) {
+                    Control::Stop("interrupted from Python".to_string())
+                } else {
+                    Control::Continue
+                }
+            })
+        })?
+        .map_err(to_py)?;
         let wall = started.elapsed().as_secs_f64();
         let provenance = Provenance::of(&self.loaded.source.name, resolved, &run, wall);
         RunResult::new(py, run, provenance)

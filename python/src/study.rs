@@ -1,7 +1,8 @@
 //! `gear_dynamics.Study`: a study file read, its cases run one by one (on any machine: the
 //! study pickles as its two texts) or all at once as `gearsim sweep` runs them.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
+use std::sync::atomic::Ordering;
 
 use gearsim::source::{Format, Source};
 use gearsim::study::{case_file, write_case, Case, CaseResult, Shard, Study};
@@ -9,6 +10,7 @@ use pyo3::exceptions::{PyKeyError, PyValueError};
 use pyo3::prelude::*;
 
 use crate::error::to_py;
+use crate::monitor::interruptible;
 use crate::table::StudyTable;
 
 /// A design study (docs/sweeps.md): a base model, axes, measures, classes.
@@ -157,12 +159,15 @@ impl PyStudy {
 
     /// Runs the cases not yet in `out/cases/` as `gearsim sweep STUDY --out OUT` does (in
     /// parallel, the GIL released), then writes `out/table.csv` and the study's figures;
-    /// returns the table.
+    /// returns the table. Ctrl-C starts no further case: the cases running finish and are
+    /// written (a later run goes on from there), then `KeyboardInterrupt` is raised.
     #[pyo3(signature = (out, quick = false))]
     fn run(&self, py: Python<'_>, out: PathBuf, quick: bool) -> PyResult<StudyTable> {
-        let table = py
-            .detach(|| self.study.run(Path::new(&out), Shard::ALL, quick))
-            .map_err(to_py)?;
+        let table = interruptible(py, |stop| {
+            let stop = || stop.load(Ordering::Relaxed);
+            self.study.run_until(&out, Shard::ALL, quick, &stop)
+        })?
+        .map_err(to_py)?;
         Ok(StudyTable::new(table))
     }
 

@@ -2,8 +2,11 @@
 
 from __future__ import annotations
 
+import os
 import pickle
+import signal
 import subprocess
+import threading
 
 import pytest
 
@@ -39,6 +42,26 @@ def test_a_local_sweep_gives_the_table_of_gearsim_sweep(tmp_path, expected):
     # Without an output folder the sweep works in a temporary one.
     table = gd.sweep(STUDY)
     assert without_wall_time([table.columns] + table.rows) == expected
+
+
+def test_ctrl_c_stops_a_local_sweep_and_a_rerun_goes_on(tmp_path):
+    study = DATA / "car_end_times.json"
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    timer = threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT))
+    try:
+        timer.start()
+        with pytest.raises(KeyboardInterrupt):
+            gd.sweep(study, out=tmp_path)
+    finally:
+        timer.cancel()
+        signal.signal(signal.SIGINT, previous)
+    done = len(list((tmp_path / "cases").glob("*.json")))
+    assert 0 < done < 8
+    assert len(gd.Study.read(study).pending(tmp_path)) == 8 - done
+    table = gd.sweep(study, out=tmp_path)
+    assert len(table) == 8
+    status = table.columns.index("status")
+    assert all(row[status] == "ok" for row in table.rows)
 
 
 def test_a_study_pickles_as_its_texts():
@@ -80,7 +103,7 @@ def test_a_sweep_on_dask_gives_the_table_of_gearsim_sweep(tmp_path, expected, cl
     table = gd.sweep(STUDY, client=client, out=tmp_path)
     assert without_wall_time([table.columns] + table.rows) == expected
     assert without_wall_time(read_table(tmp_path / "table.csv")) == expected
-    # Every case ran on a worker, none here: each case file has its worker's wall time.
+    # Each case's result is in its file, where a restarted sweep finds it.
     assert sorted(p.stem for p in (tmp_path / "cases").glob("*.json")) == sorted(
         gd.Study.read(STUDY).ids
     )

@@ -287,6 +287,19 @@ impl Study {
     /// pool, with a progress bar on a terminal), then writes `out/table.csv` from every case
     /// file there and the figures if the table is complete. Returns the table.
     pub fn run(&self, out: &Path, shard: Shard, quick: bool) -> Result<Table, GearsimError> {
+        self.run_until(out, shard, quick, &|| false)
+    }
+
+    /// [`Study::run`] that starts no further case once `stop` returns true (an interrupt):
+    /// the cases running finish and are written, and the table has the cases done so far (a
+    /// later run goes on from there).
+    pub fn run_until(
+        &self,
+        out: &Path,
+        shard: Shard,
+        quick: bool,
+        stop: &(dyn Fn() -> bool + Sync),
+    ) -> Result<Table, GearsimError> {
         let cases_dir = out.join("cases");
         std::fs::create_dir_all(&cases_dir).map_err(|source| GearsimError::Write {
             file: cases_dir.clone(),
@@ -309,6 +322,9 @@ impl Study {
         let bar = progress(mine.len());
         let end_time = self.end_time(quick);
         mine.par_iter().try_for_each(|case| {
+            if stop() {
+                return Ok(());
+            }
             let result = self.run_case(case, end_time);
             bar.inc(1);
             table::write_case(&cases_dir, &result)
