@@ -16,8 +16,9 @@ DATA = pathlib.Path(__file__).resolve().parent / "data"
 
 @pytest.fixture(scope="session")
 def gearsim() -> str:
-    """The `gearsim` command: `$GEARSIM`, or the workspace's debug build (built if needed)."""
-    if "GEARSIM" in os.environ:
+    """The `gearsim` command: `$GEARSIM` where it exists, else the workspace's debug build
+    (built if needed)."""
+    if os.path.isfile(os.environ.get("GEARSIM", "")):
         return os.environ["GEARSIM"]
     subprocess.run(["cargo", "build", "-q", "-p", "gearsim"], cwd=REPO, check=True)
     target = pathlib.Path(os.environ.get("CARGO_TARGET_DIR", REPO / "target"))

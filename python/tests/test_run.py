@@ -15,7 +15,12 @@ import pytest
 import gear_dynamics as gd
 from conftest import REPO, read_csv
 
-MODELS = ["spur_pair_coulomb.json", "two_stage_planetary.toml", "backlash.json"]
+MODELS = [
+    "spur_pair_coulomb.json",
+    "two_stage_planetary.toml",
+    "backlash.json",
+    "figures/nominal_driveshafts/din3990_backlash.json",  # Fig. 11's DIN 3990 car
+]
 
 
 @pytest.mark.parametrize("name", MODELS)
