@@ -77,12 +77,9 @@ fn pair(internal: bool) -> Option<PairGeometry> {
 /// bit says so), magnitudes 1e-15 … 1e15.
 fn mutate(value: &mut Value, bytes: &mut Bytes) {
     match value {
-        Value::Number(_) => {
-            if bytes.byte() & 1 == 1 {
-                let x = bytes.number(15.0);
-                if let Some(n) = serde_json::Number::from_f64(x) {
-                    *value = Value::Number(n);
-                }
+        Value::Number(_) if bytes.byte() & 1 == 1 => {
+            if let Some(n) = serde_json::Number::from_f64(bytes.number(15.0)) {
+                *value = Value::Number(n);
             }
         }
         Value::Array(items) => items.iter_mut().for_each(|v| mutate(v, bytes)),

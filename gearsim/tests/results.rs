@@ -1,7 +1,8 @@
 //! Results carry their provenance: the CSV's sidecar and the MAT file's `provenance` matrix
 //! hold the fully resolved model, the crate versions, the options and the statistics;
 //! re-running the embedded model gives the same result bit for bit. `channels`, `model` and
-//! `plot` read results back; a failed run leaves no stale result.
+//! `plot` read results back; a failed run leaves no stale result, and a run killed while it
+//! writes leaves the complete previous result.
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
@@ -189,4 +190,65 @@ fn a_failed_run_removes_the_stale_result() {
         String::from_utf8_lossy(&o.stderr)
     );
     assert!(!dir.join("spin.csv").exists() && !dir.join("spin.provenance.json").exists());
+}
+
+#[test]
+fn a_run_killed_while_writing_leaves_the_previous_result_whole() {
+    let dir = temp_dir("killed");
+    let model = dir.join("long.json");
+    // 200 001 rows of a shaft on a spring: a result of about 10 MB, written for tens of ms.
+    std::fs::write(
+        &model,
+        r#"{"bodies": [{"name": "s", "mass": 0.0, "inertia": 1.0, "parent": "housing",
+             "joint": {"joint": "revolute", "offset": [0.0, 0.0]}, "initial_speed": [1.0]}],
+           "elements": [{"element": "rotational_spring_damper", "name": "k", "a": "housing",
+             "b": "s", "stiffness": 10.0, "damping": 0.1}],
+           "simulation": {"end_time": 20.0, "output_interval": 1e-4}}"#,
+    )
+    .unwrap();
+    let args = [
+        "run",
+        model.to_str().unwrap(),
+        "--out",
+        dir.to_str().unwrap(),
+    ];
+    ok(&gearsim(&args));
+    let csv = dir.join("long.csv");
+    let previous = std::fs::read(&csv).unwrap();
+    assert!(previous.len() > 5_000_000, "{}", previous.len());
+    let temporary = |dir: &Path| {
+        std::fs::read_dir(dir)
+            .unwrap()
+            .any(|e| e.unwrap().file_name().to_string_lossy().ends_with(".tmp"))
+    };
+    let mut killed_while_writing = 0;
+    for _ in 0..5 {
+        let mut child = Command::new(env!("CARGO_BIN_EXE_gearsim"))
+            .args(args)
+            .stdout(std::process::Stdio::null())
+            .spawn()
+            .unwrap();
+        // Kill it as soon as its temporary result appears, i.e. while it writes.
+        while !temporary(&dir) && child.try_wait().unwrap().is_none() {
+            std::thread::yield_now();
+        }
+        if child.try_wait().unwrap().is_none() {
+            killed_while_writing += 1;
+        }
+        child.kill().unwrap();
+        child.wait().unwrap();
+        if let Ok(now) = std::fs::read(&csv) {
+            assert!(
+                now == previous,
+                "a torn or changed result under the final name"
+            );
+        }
+        for e in std::fs::read_dir(&dir).unwrap() {
+            let name = e.unwrap().file_name();
+            if name.to_string_lossy().ends_with(".tmp") {
+                std::fs::remove_file(dir.join(name)).unwrap();
+            }
+        }
+    }
+    assert!(killed_while_writing > 0, "no run was caught writing");
 }

@@ -7,7 +7,7 @@ use thiserror::Error;
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum VehicleError {
     /// A numeric parameter is outside its admissible range (or NaN).
-    #[error("invalid parameter `{field}` = {value}: must be {requirement}")]
+    #[error("invalid parameter `{field}` = {}: must be {requirement}", gear_core::Number(*.value))]
     InvalidParameter {
         /// Dotted name of the parameter, e.g. `vehicle.mass` or `tyre.mu_slide`.
         field: String,

@@ -8,7 +8,7 @@ use thiserror::Error;
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum TvdError {
     /// A numeric parameter is outside its range (or NaN).
-    #[error("invalid parameter `{field}` = {value}: must be {requirement}")]
+    #[error("invalid parameter `{field}` = {}: must be {requirement}", gear_core::Number(*.value))]
     InvalidParameter {
         /// Dotted field name, e.g. `ravigneaux.face_width`.
         field: String,
