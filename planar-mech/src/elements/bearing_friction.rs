@@ -1,7 +1,6 @@
 //! Bearing friction with stiction (MSL `Rotational.Components.BearingFriction`).
 
-use nalgebra::Vector2;
-
+use super::flanges::Flanges;
 use super::stick_slip::{SlipState, StickSlip};
 use super::{ChannelSpec, ElementContext, ForceElement, Loads};
 use crate::error::{ElementError, ModelError};
@@ -16,12 +15,11 @@ use crate::tree::{Anchor, BodyTable};
 /// `BearingFriction` and `PartialFriction` (Otter, Elmqvist & Mattsson 1999).
 #[derive(Debug, Clone)]
 pub struct BearingFriction {
-    name: String,
-    bodies: [String; 2],
+    /// Flange a is the stator, b the rotor: ω_rel = ω_rotor − ω_stator.
+    flanges: Flanges,
     table: Vec<[f64; 2]>,
     peak: f64,
     speed_threshold: f64,
-    anchors: [Anchor; 2],
     slip: StickSlip,
 }
 
@@ -30,12 +28,10 @@ impl BearingFriction {
     /// and static `peak` factor.
     pub fn new(name: &str, rotor: &str, stator: &str, table: Vec<[f64; 2]>, peak: f64) -> Self {
         Self {
-            name: name.into(),
-            bodies: [rotor.into(), stator.into()],
+            flanges: Flanges::new(name, stator, rotor),
             table,
             peak,
             speed_threshold: 1e-6,
-            anchors: [Anchor::Housing; 2],
             slip: StickSlip::new(0.0, 1e-6),
         }
     }
@@ -58,7 +54,7 @@ impl BearingFriction {
     }
 
     fn relative_speed(&self, ctx: &ElementContext) -> f64 {
-        ctx.relative_rotation(self.anchors[0], self.anchors[1]).1
+        self.flanges.relative(ctx).1
     }
 
     /// Friction torque resisting forward motion (on the rotor it acts with the opposite sign).
@@ -78,13 +74,14 @@ impl BearingFriction {
 
 impl ForceElement for BearingFriction {
     fn name(&self) -> &str {
-        &self.name
+        self.flanges.name()
     }
 
     fn bind(&mut self, bodies: &BodyTable) -> Result<(), ModelError> {
+        let name = self.flanges.name();
         if self.table.is_empty() {
             return Err(ModelError::invalid(
-                format!("{}.table", self.name),
+                format!("{name}.table"),
                 0.0,
                 "at least one row",
             ));
@@ -93,14 +90,14 @@ impl ForceElement for BearingFriction {
             let increasing = i == 0 || r[0] > self.table[i - 1][0];
             if !(r[0].is_finite() && r[0] >= 0.0 && increasing) {
                 return Err(ModelError::invalid(
-                    format!("{}.table[{i}].w", self.name),
+                    format!("{name}.table[{i}].w"),
                     r[0],
                     "finite, >= 0, strictly increasing",
                 ));
             }
             if !(r[1].is_finite() && r[1] >= 0.0) {
                 return Err(ModelError::invalid(
-                    format!("{}.table[{i}].tau", self.name),
+                    format!("{name}.table[{i}].tau"),
                     r[1],
                     "finite and >= 0",
                 ));
@@ -108,14 +105,13 @@ impl ForceElement for BearingFriction {
         }
         if !(self.peak.is_finite() && self.peak >= 1.0) {
             return Err(ModelError::invalid(
-                format!("{}.peak", self.name),
+                format!("{name}.peak"),
                 self.peak,
                 "finite and >= 1",
             ));
         }
-        ModelError::require_positive(&self.name, "speed_threshold", self.speed_threshold)?;
-        self.anchors = bodies.resolve_pair(&self.name, &self.bodies)?;
-        Ok(())
+        ModelError::require_positive(name, "speed_threshold", self.speed_threshold)?;
+        self.flanges.bind(bodies)
     }
 
     fn prepare(
@@ -129,20 +125,19 @@ impl ForceElement for BearingFriction {
 
     fn apply(&self, ctx: &ElementContext, loads: &mut Loads) -> Result<(), ElementError> {
         if !self.slip.is_stuck() {
-            let tau = self.torque(ctx);
-            loads.add(self.anchors[0], Vector2::zeros(), -tau);
-            loads.add(self.anchors[1], Vector2::zeros(), tau);
+            // The friction torque resists the rotor: −τ on it, +τ on the stator.
+            self.flanges.apply(loads, self.torque(ctx));
         }
         Ok(())
     }
 
     fn channels(&self) -> Vec<ChannelSpec> {
-        let n = &self.name;
+        let f = &self.flanges;
         vec![
-            ChannelSpec::new(format!("{n}.w_rel"), "rad/s"),
-            ChannelSpec::new(format!("{n}.tau"), "N.m"),
-            ChannelSpec::new(format!("{n}.loss_power"), "W"),
-            ChannelSpec::new(format!("{n}.mode"), "1"),
+            f.channel("w_rel", "rad/s"),
+            f.channel("tau", "N.m"),
+            f.channel("loss_power", "W"),
+            f.channel("mode", "1"),
         ]
     }
 
@@ -180,8 +175,7 @@ impl ForceElement for BearingFriction {
     }
 
     fn lock(&self) -> Option<(Anchor, Anchor)> {
-        self.slip
-            .is_stuck()
-            .then_some((self.anchors[0], self.anchors[1]))
+        let [stator, rotor] = self.flanges.anchors();
+        self.slip.is_stuck().then_some((rotor, stator))
     }
 }

@@ -4,6 +4,7 @@
 
 mod applied_load;
 mod bearing_friction;
+mod flanges;
 mod gear_mesh;
 mod gear_set;
 mod motor;

@@ -1,11 +1,10 @@
 //! An electric motor as a torque actuator with a first-order lag.
 
-use nalgebra::Vector2;
-
+use super::flanges::Flanges;
 use super::{ChannelSpec, ElementContext, ForceElement, Loads};
 use crate::error::{ElementError, ModelError};
 use crate::signal::Signal;
-use crate::tree::{Anchor, BodyTable};
+use crate::tree::BodyTable;
 
 /// A motor whose air-gap torque τ follows a reference τ_ref(t) through a first-order lag,
 /// dτ/dt = (τ_ref − τ)/T (the paper's main and differential motors, T = 1 ms). The torque
@@ -13,13 +12,12 @@ use crate::tree::{Anchor, BodyTable};
 /// The input `<name>.tau_ref` (default 0) is added to the reference.
 #[derive(Debug, Clone)]
 pub struct Motor {
-    name: String,
-    bodies: [String; 2],
+    /// Flange a is the stator, b the rotor.
+    flanges: Flanges,
     reference: Signal,
     time_constant: f64,
     initial_torque: f64,
     input: f64,
-    anchors: [Anchor; 2],
 }
 
 impl Motor {
@@ -33,13 +31,11 @@ impl Motor {
         time_constant: f64,
     ) -> Self {
         Self {
-            name: name.into(),
-            bodies: [rotor.into(), stator.into()],
+            flanges: Flanges::new(name, stator, rotor),
             reference,
             time_constant,
             initial_torque: 0.0,
             input: 0.0,
-            anchors: [Anchor::Housing; 2],
         }
     }
 
@@ -55,28 +51,26 @@ impl Motor {
     }
 
     fn speed(&self, ctx: &ElementContext) -> f64 {
-        ctx.relative_rotation(self.anchors[0], self.anchors[1]).1
+        self.flanges.relative(ctx).1
     }
 }
 
 impl ForceElement for Motor {
     fn name(&self) -> &str {
-        &self.name
+        self.flanges.name()
     }
 
     fn bind(&mut self, bodies: &BodyTable) -> Result<(), ModelError> {
-        self.reference
-            .validate(&format!("{}.reference", self.name))?;
-        ModelError::require_positive(&self.name, "time_constant", self.time_constant)?;
-        ModelError::require_finite(&self.name, "initial_torque", self.initial_torque)?;
-        self.anchors = bodies.resolve_pair(&self.name, &self.bodies)?;
-        Ok(())
+        let name = self.flanges.name();
+        self.reference.validate(&format!("{name}.reference"))?;
+        ModelError::require_positive(name, "time_constant", self.time_constant)?;
+        ModelError::require_finite(name, "initial_torque", self.initial_torque)?;
+        self.flanges.bind(bodies)
     }
 
     fn apply(&self, ctx: &ElementContext, loads: &mut Loads) -> Result<(), ElementError> {
-        let tau = ctx.state[0];
-        loads.add(self.anchors[0], Vector2::zeros(), tau);
-        loads.add(self.anchors[1], Vector2::zeros(), -tau);
+        // +τ on the rotor (flange b), −τ on the stator.
+        self.flanges.apply(loads, -ctx.state[0]);
         Ok(())
     }
 
@@ -93,11 +87,12 @@ impl ForceElement for Motor {
     }
 
     fn channels(&self) -> Vec<ChannelSpec> {
+        let f = &self.flanges;
         vec![
-            ChannelSpec::new(format!("{}.tau", self.name), "N.m"),
-            ChannelSpec::new(format!("{}.tau_ref", self.name), "N.m"),
-            ChannelSpec::new(format!("{}.w", self.name), "rad/s"),
-            ChannelSpec::new(format!("{}.power", self.name), "W"),
+            f.channel("tau", "N.m"),
+            f.channel("tau_ref", "N.m"),
+            f.channel("w", "rad/s"),
+            f.channel("power", "W"),
         ]
     }
 
@@ -111,7 +106,7 @@ impl ForceElement for Motor {
     }
 
     fn inputs(&self) -> Vec<ChannelSpec> {
-        vec![ChannelSpec::new(format!("{}.tau_ref", self.name), "N.m")]
+        vec![self.flanges.channel("tau_ref", "N.m")]
     }
 
     fn set_input(&mut self, _index: usize, value: f64) {

@@ -1,13 +1,12 @@
 //! Rotational spring-damper with backlash (driveline lash), sharing the gear contact's
 //! backlash law.
 
-use gear_core::backlash::{self, FlankMode};
-use gear_core::StiffnessParts;
-use nalgebra::Vector2;
-
+use super::flanges::Flanges;
 use super::{ChannelSpec, ElementContext, ForceElement, Loads};
 use crate::error::{ElementError, ModelError};
-use crate::tree::{Anchor, BodyTable};
+use crate::tree::BodyTable;
+use gear_core::backlash::{self, FlankMode};
+use gear_core::StiffnessParts;
 
 /// Torsional coupling with a total backlash b between two rotating bodies (or a body and the
 /// housing), MSL `ElastoBacklash` semantics via [`gear_core::backlash`]: with
@@ -17,13 +16,10 @@ use crate::tree::{Anchor, BodyTable};
 /// Units: c in N·m/rad, d in N·m·s/rad, b in rad.
 #[derive(Debug, Clone)]
 pub struct RotationalElastoBacklash {
-    name: String,
-    bodies: [String; 2],
+    flanges: Flanges,
     stiffness: f64,
     damping: f64,
     backlash: f64,
-    rest_angle: f64,
-    anchors: [Anchor; 2],
     mode: FlankMode,
 }
 
@@ -32,26 +28,22 @@ impl RotationalElastoBacklash {
     /// total backlash b; centred at φ_b − φ_a = 0.
     pub fn new(name: &str, a: &str, b: &str, stiffness: f64, damping: f64, backlash: f64) -> Self {
         Self {
-            name: name.into(),
-            bodies: [a.into(), b.into()],
+            flanges: Flanges::new(name, a, b),
             stiffness,
             damping,
             backlash,
-            rest_angle: 0.0,
-            anchors: [Anchor::Housing; 2],
             mode: FlankMode::Separated,
         }
     }
 
     /// Sets the relative angle φ_0 (rad) at the centre of the gap.
     pub fn with_rest_angle(mut self, rest_angle: f64) -> Self {
-        self.rest_angle = rest_angle;
+        self.flanges.set_rest_angle(rest_angle);
         self
     }
 
     fn relative(&self, ctx: &ElementContext) -> (f64, f64) {
-        let (phi, w) = ctx.relative_rotation(self.anchors[1], self.anchors[0]);
-        (phi - self.rest_angle, w)
+        self.flanges.relative(ctx)
     }
 
     fn torque(&self, ctx: &ElementContext) -> f64 {
@@ -69,7 +61,7 @@ impl RotationalElastoBacklash {
 
 impl ForceElement for RotationalElastoBacklash {
     fn name(&self) -> &str {
-        &self.name
+        self.flanges.name()
     }
 
     fn bind(&mut self, bodies: &BodyTable) -> Result<(), ModelError> {
@@ -78,11 +70,9 @@ impl ForceElement for RotationalElastoBacklash {
             ("damping", self.damping),
             ("backlash", self.backlash),
         ] {
-            ModelError::require_non_negative(&self.name, field, v)?;
+            ModelError::require_non_negative(self.flanges.name(), field, v)?;
         }
-        ModelError::require_finite(&self.name, "rest_angle", self.rest_angle)?;
-        self.anchors = bodies.resolve_pair(&self.name, &self.bodies)?;
-        Ok(())
+        self.flanges.bind(bodies)
     }
 
     fn prepare(
@@ -96,18 +86,17 @@ impl ForceElement for RotationalElastoBacklash {
     }
 
     fn apply(&self, ctx: &ElementContext, loads: &mut Loads) -> Result<(), ElementError> {
-        let tau = self.torque(ctx);
-        loads.add(self.anchors[0], Vector2::zeros(), tau);
-        loads.add(self.anchors[1], Vector2::zeros(), -tau);
+        self.flanges.apply(loads, self.torque(ctx));
         Ok(())
     }
 
     fn channels(&self) -> Vec<ChannelSpec> {
+        let f = &self.flanges;
         vec![
-            ChannelSpec::new(format!("{}.phi_rel", self.name), "rad"),
-            ChannelSpec::new(format!("{}.w_rel", self.name), "rad/s"),
-            ChannelSpec::new(format!("{}.tau", self.name), "N.m"),
-            ChannelSpec::new(format!("{}.flank", self.name), "1"),
+            f.channel("phi_rel", "rad"),
+            f.channel("w_rel", "rad/s"),
+            f.channel("tau", "N.m"),
+            f.channel("flank", "1"),
         ]
     }
 

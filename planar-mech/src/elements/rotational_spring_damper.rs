@@ -1,22 +1,18 @@
 //! Rotational spring-damper between two rotating bodies (or a body and the housing).
 
-use nalgebra::Vector2;
-
+use super::flanges::Flanges;
 use super::{ChannelSpec, ElementContext, ForceElement, Loads};
 use crate::error::{ElementError, ModelError};
-use crate::tree::{Anchor, BodyTable};
+use crate::tree::BodyTable;
 
 /// Linear torsional coupling: τ = c (φ_b − φ_a − φ_0) + d (ω_b − ω_a), acting −τ on b and +τ
 /// on a (MSL Rotational.Components.SpringDamper). The paper's unit couplings use
 /// c = 1e7 N·m/rad and d = 1e5 N·m·s/rad.
 #[derive(Debug, Clone)]
 pub struct RotationalSpringDamper {
-    name: String,
-    bodies: [String; 2],
+    flanges: Flanges,
     stiffness: f64,
     damping: f64,
-    rest_angle: f64,
-    anchors: [Anchor; 2],
 }
 
 impl RotationalSpringDamper {
@@ -24,63 +20,52 @@ impl RotationalSpringDamper {
     /// (N·m/rad), damping d (N·m·s/rad), unstretched at φ_b − φ_a = 0.
     pub fn new(name: &str, a: &str, b: &str, stiffness: f64, damping: f64) -> Self {
         Self {
-            name: name.into(),
-            bodies: [a.into(), b.into()],
+            flanges: Flanges::new(name, a, b),
             stiffness,
             damping,
-            rest_angle: 0.0,
-            anchors: [Anchor::Housing; 2],
         }
     }
 
     /// Sets the unstretched relative angle φ_0 (rad).
     pub fn with_rest_angle(mut self, rest_angle: f64) -> Self {
-        self.rest_angle = rest_angle;
+        self.flanges.set_rest_angle(rest_angle);
         self
     }
 
-    fn relative(&self, ctx: &ElementContext) -> (f64, f64) {
-        let (phi, w) = ctx.relative_rotation(self.anchors[1], self.anchors[0]);
-        (phi - self.rest_angle, w)
-    }
-
     fn torque(&self, ctx: &ElementContext) -> f64 {
-        let (phi, w) = self.relative(ctx);
+        let (phi, w) = self.flanges.relative(ctx);
         self.stiffness * phi + self.damping * w
     }
 }
 
 impl ForceElement for RotationalSpringDamper {
     fn name(&self) -> &str {
-        &self.name
+        self.flanges.name()
     }
 
     fn bind(&mut self, bodies: &BodyTable) -> Result<(), ModelError> {
         for (field, v) in [("stiffness", self.stiffness), ("damping", self.damping)] {
-            ModelError::require_non_negative(&self.name, field, v)?;
+            ModelError::require_non_negative(self.flanges.name(), field, v)?;
         }
-        ModelError::require_finite(&self.name, "rest_angle", self.rest_angle)?;
-        self.anchors = bodies.resolve_pair(&self.name, &self.bodies)?;
-        Ok(())
+        self.flanges.bind(bodies)
     }
 
     fn apply(&self, ctx: &ElementContext, loads: &mut Loads) -> Result<(), ElementError> {
-        let tau = self.torque(ctx);
-        loads.add(self.anchors[0], Vector2::zeros(), tau);
-        loads.add(self.anchors[1], Vector2::zeros(), -tau);
+        self.flanges.apply(loads, self.torque(ctx));
         Ok(())
     }
 
     fn channels(&self) -> Vec<ChannelSpec> {
+        let f = &self.flanges;
         vec![
-            ChannelSpec::new(format!("{}.phi_rel", self.name), "rad"),
-            ChannelSpec::new(format!("{}.w_rel", self.name), "rad/s"),
-            ChannelSpec::new(format!("{}.tau", self.name), "N.m"),
+            f.channel("phi_rel", "rad"),
+            f.channel("w_rel", "rad/s"),
+            f.channel("tau", "N.m"),
         ]
     }
 
     fn record(&self, ctx: &ElementContext, out: &mut Vec<f64>) {
-        let (phi, w) = self.relative(ctx);
+        let (phi, w) = self.flanges.relative(ctx);
         out.extend([phi, w, self.torque(ctx)]);
     }
 }
