@@ -53,11 +53,13 @@ impl FieldPath {
             if !key.is_empty() && key != "?" {
                 segments.push(Segment::Key(key.to_string()));
             }
-            while let Some(end) = rest.find(']') {
-                if let Ok(i) = rest[1..end].parse() {
+            // Index groups `[n]`; any other text (a key with brackets in it) ends the part.
+            while let Some(inner) = rest.strip_prefix('[') {
+                let Some(end) = inner.find(']') else { break };
+                if let Ok(i) = inner[..end].parse() {
                     segments.push(Segment::Index(i));
                 }
-                rest = &rest[end + 1..];
+                rest = &inner[end + 1..];
             }
         }
         Self(segments)
@@ -108,5 +110,12 @@ mod tests {
             FieldPath::parse("m[0][1]"),
             FieldPath::root().key("m").index(0).index(1)
         );
+        // Keys with brackets (from a file) never panic (found by the fuzzer).
+        assert_eq!(
+            FieldPath::parse("a[0]]x"),
+            FieldPath::root().key("a").index(0)
+        );
+        assert_eq!(FieldPath::parse("]]"), FieldPath::root().key("]]"));
+        assert_eq!(FieldPath::parse("x[1"), FieldPath::root().key("x"));
     }
 }
