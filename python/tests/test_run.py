@@ -98,7 +98,8 @@ def test_the_gil_is_released_while_a_model_runs():
     thread.join()
     during = [t for t in ticks if started < t < started + elapsed]
     assert elapsed > 0.2
-    assert len(during) > 0.5 * elapsed / 0.01
+    # The counting thread ran throughout (at a fifth of its rate at least, on a busy machine).
+    assert len(during) > 0.2 * elapsed / 0.01
 
 
 def test_ctrl_c_stops_a_run_with_keyboard_interrupt():

@@ -47,7 +47,8 @@ def test_a_local_sweep_gives_the_table_of_gearsim_sweep(tmp_path, expected):
 def test_ctrl_c_stops_a_local_sweep_and_a_rerun_goes_on(tmp_path):
     study = DATA / "car_end_times.json"
     previous = signal.signal(signal.SIGINT, signal.default_int_handler)
-    timer = threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT))
+    # Ctrl-C while the first two cases run: they finish, no other starts.
+    timer = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
     try:
         timer.start()
         with pytest.raises(KeyboardInterrupt):
