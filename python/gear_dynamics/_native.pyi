@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import os
 import pathlib
-from typing import Any, Literal
+from typing import Any, Literal, Sequence
 
 import numpy as np
 import numpy.typing as npt
@@ -65,6 +65,14 @@ class Model:
         """The channels the model records, ``(name, unit)``."""
     def run(self) -> Result:
         """Simulates the model (GIL released; Ctrl-C raises ``KeyboardInterrupt``)."""
+    def modes(self, at: float = 0.0, rigid_below: float = 1e-3) -> dict[str, Any]:
+        """The modes linearised at time ``at``: ``{"time", "modes": [{"kind",
+        "natural_frequency", "damping_ratio", …}]}``."""
+    def bode(
+        self, input: str, output: str, frequencies: Sequence[float], at: float = 0.0
+    ) -> dict[str, Any]:
+        """The frequency response from an element input to a channel: ``{"input", "output",
+        "frequency", "magnitude", "phase"}`` (numpy arrays; Hz, output/input unit, degrees)."""
     def save(self, path: str | os.PathLike[str]) -> None:
         """Writes the model as a JSON model file."""
 

@@ -3,6 +3,7 @@
 //! The package's `__init__.py` re-exports it and adds `sweep` (locally or on Dask);
 //! docs/python.md is the tutorial.
 
+mod analysis;
 mod catalogue;
 mod error;
 mod model;

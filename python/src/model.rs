@@ -11,6 +11,7 @@ use gearsim::source::Format;
 use planar_mech::Control;
 use pyo3::exceptions::{PyKeyError, PyValueError};
 use pyo3::prelude::*;
+use pyo3::types::PyDict;
 use serde_json::Value;
 
 use crate::error::to_py;
@@ -227,6 +228,38 @@ impl Model {
         let wall = started.elapsed().as_secs_f64();
         let provenance = Provenance::of(&self.loaded.source.name, resolved, &run, wall);
         RunResult::new(py, run, provenance)
+    }
+
+    /// The modes of the model linearised at time `at` (s; ≤ 0: the consistent initial point,
+    /// else the state and element modes a run reaches at `at`): a dict `{"time", "modes"}`,
+    /// each mode `{"kind"` (`rigid`, `oscillatory`, `real`), `"eigenvalue"` (re, im; 1/s),
+    /// `"natural_frequency"`, `"damped_frequency"` (Hz), `"damping_ratio"`, `"shape"`,
+    /// `"kinetic_energy"`, `"strain_energy"}` (shares per body and element); rigid modes
+    /// first, then by natural frequency. Modes below `rigid_below` Hz count as rigid.
+    #[pyo3(signature = (at = 0.0, rigid_below = 1e-3))]
+    fn modes<'py>(
+        &self,
+        py: Python<'py>,
+        at: f64,
+        rigid_below: f64,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        crate::analysis::modes(py, &self.loaded, at, rigid_below)
+    }
+
+    /// The frequency response at time `at` (s) from the element input `input` (an applied
+    /// load's or motor's reference, e.g. `drive.tau`) to the channel `output`, at
+    /// `frequencies` (Hz): a dict `{"input", "output"` ((name, unit) each), `"frequency"`
+    /// (Hz), `"magnitude"` (output unit per input unit), `"phase"` (degrees, unwrapped)`}`.
+    #[pyo3(signature = (input, output, frequencies, at = 0.0))]
+    fn bode<'py>(
+        &self,
+        py: Python<'py>,
+        input: &str,
+        output: &str,
+        frequencies: Vec<f64>,
+        at: f64,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        crate::analysis::bode(py, &self.loaded, input, output, &frequencies, at)
     }
 
     /// Writes the model as a JSON model file (the fields as `to_dict` gives them).
