@@ -379,7 +379,8 @@ struct Driver<'m, 'p> {
     start: f64,
 }
 
-/// The event loop over diffsol's `step()`.
+/// The event loop over diffsol's `step()`: steps to each stop (a breakpoint, a snapshot, the
+/// end), restarting or copying the system there.
 fn drive<'a, Eqn, S>(
     mut solver: S,
     system: &RefCell<Dynamics>,
@@ -391,16 +392,7 @@ where
     S: OdeSolverMethod<'a, Eqn>,
 {
     let end = options.end_time;
-    let start = driver.start;
-    let grid_count = ((end - start) / options.output_interval).round() as usize;
-    // The last grid point is the end time exactly (not n·Δt rounded).
-    let grid = |i: usize| {
-        if i >= grid_count {
-            end
-        } else {
-            (start + i as f64 * options.output_interval).min(end)
-        }
-    };
+    let mut grid = Grid::new(driver.start, end, options.output_interval);
     let Driver {
         mut recorder,
         monitor,
@@ -409,31 +401,7 @@ where
         final_points,
         ..
     } = driver;
-    let mut next_grid = 0;
     let mut restarts = 0;
-    let fail = |system: &RefCell<Dynamics>, events: &[Event], t: f64, cause: String| {
-        let failure = system.borrow_mut().failure.take();
-        match failure {
-            Some(f) => SimulationError::Element {
-                time: f.time,
-                element: f.element,
-                mode: f.mode,
-                cause: f.cause,
-            },
-            None => {
-                let mut s = system.borrow_mut();
-                SimulationError::Solver {
-                    time: t,
-                    cause,
-                    context: Box::new(SolverContext {
-                        non_finite: s.non_finite.take(),
-                        last_event: events.last().cloned(),
-                        modes: s.modes(),
-                    }),
-                }
-            }
-        }
-    };
     loop {
         let t_now = solver.state().t;
         let stop = stops.last().map_or(end, |s| s.time);
@@ -443,114 +411,166 @@ where
         } else {
             solver
                 .set_stop_time(stop)
-                .map_err(|e| fail(system, &recorder.run.events, t_now, e.to_string()))?;
-            loop {
-                let reason = solver.step().map_err(|e| {
-                    fail(
-                        system,
-                        &recorder.run.events,
-                        solver.state().t,
-                        e.to_string(),
-                    )
-                })?;
-                // An accepted step: a non-finite wrench on the way was recovered from.
-                system.borrow_mut().non_finite = None;
-                if let Control::Stop(reason) = monitor(solver.state().t) {
-                    return Err(SimulationError::Stopped {
-                        time: solver.state().t,
-                        reason,
-                    });
-                }
-                if let Some(f) = system.borrow_mut().failure.take() {
-                    return Err(SimulationError::Element {
-                        time: f.time,
-                        element: f.element,
-                        mode: f.mode,
-                        cause: f.cause,
-                    });
-                }
-                match reason {
-                    OdeSolverStopReason::InternalTimestep => {
-                        let t = solver.state().t;
-                        while next_grid <= grid_count && grid(next_grid) <= t {
-                            let y = solver.interpolate(grid(next_grid)).map_err(|e| {
-                                fail(system, &recorder.run.events, t, e.to_string())
-                            })?;
-                            recorder.sample(system, grid(next_grid), y.batch_as_slice(0));
-                            next_grid += 1;
-                        }
-                    }
-                    OdeSolverStopReason::TstopReached => break solver.state().t,
-                    OdeSolverStopReason::RootFound(t_root, _) => {
-                        while next_grid <= grid_count && grid(next_grid) < t_root {
-                            let y = solver.interpolate(grid(next_grid)).map_err(|e| {
-                                fail(system, &recorder.run.events, t_root, e.to_string())
-                            })?;
-                            recorder.sample(system, grid(next_grid), y.batch_as_slice(0));
-                            next_grid += 1;
-                        }
-                        solver.state_mut_back(t_root).map_err(|e| {
-                            fail(system, &recorder.run.events, t_root, e.to_string())
-                        })?;
-                        let mut y = solver.state().y.clone_as_vec();
-                        recorder.sample(system, t_root, &y);
-                        let changed = system.borrow_mut().update_modes(t_root, &mut y);
-                        recorder.log_events(system, t_root, changed, options)?;
-                        restart(&mut solver, system, t_root, &y);
-                        recorder.sample(system, t_root, &y);
-                    }
-                }
-            }
+                .map_err(|e| failure(system, &recorder.run.events, t_now, e.to_string()))?;
+            step_to_stop(
+                &mut solver,
+                system,
+                options,
+                &mut recorder,
+                &mut grid,
+                monitor,
+            )?
         };
         // Grid points up to the stop time (the solver sits exactly at `reached`).
-        while next_grid <= grid_count && grid(next_grid) <= reached {
-            let y = solver
-                .interpolate(grid(next_grid))
-                .map_err(|e| fail(system, &recorder.run.events, reached, e.to_string()))?;
-            recorder.sample(system, grid(next_grid), y.batch_as_slice(0));
-            next_grid += 1;
-        }
+        grid.sample(&solver, system, &mut recorder, reached, true)?;
         let y = solver.state().y.clone_as_vec();
+        let copy = || OperatingPoint::new(reached, y.clone(), system.borrow().clone());
         if reached >= end {
-            points.extend(
-                (0..final_points)
-                    .map(|_| OperatingPoint::new(reached, y.clone(), system.borrow().clone())),
-            );
+            points.extend((0..final_points).map(|_| copy()));
             break;
         }
         let Some(s) = stops.pop() else { break };
         if s.snapshot {
-            points.push(OperatingPoint::new(
-                reached,
-                y.clone(),
-                system.borrow().clone(),
-            ));
+            points.push(copy());
         }
         if s.restart {
             restarts += 1;
             restart(&mut solver, system, reached, &y);
         }
     }
-    let stats = solver.get_statistics();
-    let system = system.borrow();
-    recorder.run.statistics = Statistics {
-        steps: stats.number_of_steps,
-        rejected_steps: stats.number_of_error_test_failures,
-        nonlinear_failures: stats.number_of_nonlinear_solver_fails,
-        rhs_evaluations: system.counters.rhs - recorder.sampling_evaluations,
-        jacobian_vector_products: system.counters.jvp,
-        jacobian_evaluations: stats.number_of_linear_solver_setups,
-        events_per_element: system
-            .model
-            .elements
-            .iter()
-            .zip(&recorder.events_per_element)
-            .filter(|(e, _)| e.guard_count() > 0)
-            .map(|(e, &n)| (e.name().to_string(), n))
-            .collect(),
-        restarts,
-    };
+    recorder.finish(solver.get_statistics(), &system.borrow(), restarts);
     Ok(recorder.run)
+}
+
+/// Steps until the solver's stop time, sampling the grid on the way and handling every
+/// located event (state put back to the root, modes switched, a restart); returns the time
+/// reached.
+fn step_to_stop<'a, Eqn, S>(
+    solver: &mut S,
+    system: &RefCell<Dynamics>,
+    options: &SimulationOptions,
+    recorder: &mut Recorder,
+    grid: &mut Grid,
+    monitor: &mut dyn FnMut(f64) -> Control,
+) -> Result<f64, SimulationError>
+where
+    Eqn: OdeEquations<T = f64, V = State> + 'a,
+    S: OdeSolverMethod<'a, Eqn>,
+{
+    loop {
+        let reason = solver.step().map_err(|e| {
+            failure(
+                system,
+                &recorder.run.events,
+                solver.state().t,
+                e.to_string(),
+            )
+        })?;
+        // An accepted step: a non-finite wrench on the way was recovered from.
+        system.borrow_mut().non_finite = None;
+        let t = solver.state().t;
+        if let Control::Stop(reason) = monitor(t) {
+            return Err(SimulationError::Stopped { time: t, reason });
+        }
+        if let Some(f) = system.borrow_mut().failure.take() {
+            return Err(f.into_error());
+        }
+        match reason {
+            OdeSolverStopReason::InternalTimestep => {
+                grid.sample(solver, system, recorder, t, true)?
+            }
+            OdeSolverStopReason::TstopReached => return Ok(t),
+            OdeSolverStopReason::RootFound(t_root, _) => {
+                grid.sample(solver, system, recorder, t_root, false)?;
+                solver
+                    .state_mut_back(t_root)
+                    .map_err(|e| failure(system, &recorder.run.events, t_root, e.to_string()))?;
+                let mut y = solver.state().y.clone_as_vec();
+                recorder.sample(system, t_root, &y);
+                let changed = system.borrow_mut().update_modes(t_root, &mut y);
+                recorder.log_events(system, t_root, changed, options)?;
+                restart(solver, system, t_root, &y);
+                recorder.sample(system, t_root, &y);
+            }
+        }
+    }
+}
+
+/// The error of a failed solver call at `t`: the element's own failure if one was recorded,
+/// else the solver's, with the non-finite element, the last event and the modes.
+fn failure(system: &RefCell<Dynamics>, events: &[Event], t: f64, cause: String) -> SimulationError {
+    let mut s = system.borrow_mut();
+    if let Some(f) = s.failure.take() {
+        return f.into_error();
+    }
+    SimulationError::Solver {
+        time: t,
+        cause,
+        context: Box::new(SolverContext {
+            non_finite: s.non_finite.take(),
+            last_event: events.last().cloned(),
+            modes: s.modes(),
+        }),
+    }
+}
+
+/// The output grid t = start + k·Δt, its last point the end time exactly, and the next point
+/// to sample.
+struct Grid {
+    start: f64,
+    step: f64,
+    end: f64,
+    count: usize,
+    next: usize,
+}
+
+impl Grid {
+    fn new(start: f64, end: f64, step: f64) -> Self {
+        Self {
+            start,
+            step,
+            end,
+            count: ((end - start) / step).round() as usize,
+            next: 0,
+        }
+    }
+
+    /// Time of grid point `i` (the last is the end time, not n·Δt rounded).
+    fn time(&self, i: usize) -> f64 {
+        if i >= self.count {
+            self.end
+        } else {
+            (self.start + i as f64 * self.step).min(self.end)
+        }
+    }
+
+    /// Samples the grid points up to `limit` (including it when `inclusive`) from the
+    /// solver's interpolant.
+    fn sample<'a, Eqn, S>(
+        &mut self,
+        solver: &S,
+        system: &RefCell<Dynamics>,
+        recorder: &mut Recorder,
+        limit: f64,
+        inclusive: bool,
+    ) -> Result<(), SimulationError>
+    where
+        Eqn: OdeEquations<T = f64, V = State> + 'a,
+        S: OdeSolverMethod<'a, Eqn>,
+    {
+        while self.next <= self.count {
+            let t = self.time(self.next);
+            if t > limit || (!inclusive && t == limit) {
+                break;
+            }
+            let y = solver
+                .interpolate(t)
+                .map_err(|e| failure(system, &recorder.run.events, limit, e.to_string()))?;
+            recorder.sample(system, t, y.batch_as_slice(0));
+            self.next += 1;
+        }
+        Ok(())
+    }
 }
 
 /// Writes the state back with a consistent derivative for the new mode, so the solver restarts.
@@ -625,6 +645,32 @@ impl Recorder {
             });
         }
         Ok(())
+    }
+
+    /// Writes the run's statistics from the solver's and the system's counters.
+    fn finish(
+        &mut self,
+        stats: &diffsol::ode_solver::OdeSolverStatistics,
+        system: &Dynamics,
+        restarts: usize,
+    ) {
+        self.run.statistics = Statistics {
+            steps: stats.number_of_steps,
+            rejected_steps: stats.number_of_error_test_failures,
+            nonlinear_failures: stats.number_of_nonlinear_solver_fails,
+            rhs_evaluations: system.counters.rhs - self.sampling_evaluations,
+            jacobian_vector_products: system.counters.jvp,
+            jacobian_evaluations: stats.number_of_linear_solver_setups,
+            events_per_element: system
+                .model
+                .elements
+                .iter()
+                .zip(&self.events_per_element)
+                .filter(|(e, _)| e.guard_count() > 0)
+                .map(|(e, &n)| (e.name().to_string(), n))
+                .collect(),
+            restarts,
+        };
     }
 
     fn sample(&mut self, system: &RefCell<Dynamics>, t: f64, x: &[f64]) {

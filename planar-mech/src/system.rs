@@ -19,6 +19,18 @@ pub(crate) struct Failure {
     pub cause: String,
 }
 
+impl Failure {
+    /// The simulation error it is.
+    pub(crate) fn into_error(self) -> SimulationError {
+        SimulationError::Element {
+            time: self.time,
+            element: self.element,
+            mode: self.mode,
+            cause: self.cause,
+        }
+    }
+}
+
 /// Counters of right-hand-side work.
 #[derive(Debug, Clone, Copy, Default)]
 pub(crate) struct Counters {
