@@ -5,8 +5,8 @@
 use std::cell::RefCell;
 
 use diffsol::{
-    NalgebraLU, NalgebraMat, NalgebraVec, OdeBuilder, OdeEquations, OdeSolverMethod,
-    OdeSolverStopReason, Vector,
+    NalgebraLU, NalgebraMat, NalgebraVec, OdeBuilder, OdeEquations, OdeEquationsImplicit,
+    OdeSolverMethod, OdeSolverProblem, OdeSolverStopReason, Vector,
 };
 use gear_core::Bound;
 use serde::{Deserialize, Serialize};
@@ -286,7 +286,7 @@ fn run_from(
             modes: system.borrow().modes(),
         }),
     };
-    let mut problem = OdeBuilder::<Matrix>::new()
+    let builder = OdeBuilder::<Matrix>::new()
         .t0(t0)
         .rtol(options.rtol)
         .atol([options.atol])
@@ -295,11 +295,7 @@ fn run_from(
             |x, _p, t, dx| system.borrow_mut().derivative(t, x, dx),
             |x, _p, t, v, jv| system.borrow_mut().jacobian_vector(t, x, v, jv),
         )
-        .init(|_p, _t, y| y.copy_from_slice(&x0), n)
-        .root(|x, _p, t, g| system.borrow_mut().guards(t, x, g), roots)
-        .build()
-        .map_err(solver_error)?;
-    problem.ode_options.max_number_timesteps = options.max_steps;
+        .init(|_p, _t, y| y.copy_from_slice(&x0), n);
     let driver = Driver {
         recorder,
         monitor,
@@ -308,16 +304,40 @@ fn run_from(
         final_points,
         start: t0,
     };
-    let run = match options.method {
+    // A model without guards gets no root function: diffsol would evaluate it every step.
+    let run = if roots > 0 {
+        let guards = |x: &[f64], _p: &[f64], t, g: &mut [f64]| system.borrow_mut().guards(t, x, g);
+        let problem = builder.root(guards, roots).build().map_err(solver_error)?;
+        integrate(problem, &system, options, driver, &solver_error)
+    } else {
+        let problem = builder.build().map_err(solver_error)?;
+        integrate(problem, &system, options, driver, &solver_error)
+    }?;
+    Ok((run, points))
+}
+
+/// Integrates `problem` with the method of `options` under the event loop [`drive`].
+fn integrate<Eqn>(
+    mut problem: OdeSolverProblem<Eqn>,
+    system: &RefCell<Dynamics>,
+    options: &SimulationOptions,
+    driver: Driver,
+    solver_error: &dyn Fn(diffsol::error::DiffsolError) -> SimulationError,
+) -> Result<Run, SimulationError>
+where
+    Eqn: OdeEquationsImplicit<T = f64, V = State, M = Matrix, C = diffsol::NalgebraContext>,
+{
+    problem.ode_options.max_number_timesteps = options.max_steps;
+    match options.method {
         Method::Bdf => drive(
             problem.bdf::<NalgebraLU<f64>>().map_err(solver_error)?,
-            &system,
+            system,
             options,
             driver,
         ),
         Method::TrBdf2 => drive(
             problem.tr_bdf2::<NalgebraLU<f64>>().map_err(solver_error)?,
-            &system,
+            system,
             options,
             driver,
         ),
@@ -325,12 +345,11 @@ fn run_from(
             problem
                 .esdirk34::<NalgebraLU<f64>>()
                 .map_err(solver_error)?,
-            &system,
+            system,
             options,
             driver,
         ),
-    }?;
-    Ok((run, points))
+    }
 }
 
 /// A time the driver stops at: a signal breakpoint (restart there) and/or a snapshot (copy
@@ -681,9 +700,11 @@ impl Recorder {
 }
 
 impl Dynamics {
-    /// Sorted signal breakpoints in (0, end) of all elements and motions, those closer than
-    /// the time resolution to 0, to the end or to the one before merged.
-    fn breakpoints(&self, start: f64, end: f64) -> Vec<f64> {
+    /// The times in (`start`, `end`) at which an element's signal or a prescribed motion jumps
+    /// or kinks, sorted: an integrator stops and restarts there (see the hybrid layer on
+    /// [`Dynamics`]). Times within [`TIME_RESOLUTION`] of `start`, of `end` or of the one
+    /// before are merged.
+    pub fn breakpoints(&self, start: f64, end: f64) -> Vec<f64> {
         let mut b: Vec<f64> = self
             .model
             .elements

@@ -42,6 +42,30 @@ pub(crate) struct Counters {
 ///
 /// [`simulate`](crate::simulate) drives it; it is public for benchmarks, linearisation and
 /// custom drivers. [`Dynamics::derivative`] and [`Dynamics::jacobian_vector`] do not allocate.
+///
+/// # The hybrid layer: driving it yourself
+///
+/// A model's friction elements switch modes (Forward / Stuck / Backward) and its contacts
+/// close and open; an external integrator (CVODE, an FMU master, a fixed-step real-time
+/// stepper) runs any model, locks included, with the same calls [`simulate`](crate::simulate)
+/// makes:
+///
+/// 1. at the start, [`Dynamics::update_modes`] on the initial state: the modes made
+///    consistent (a mesh at rest may be stuck), the stuck elements' relative rates pinned;
+/// 2. integrate [`Dynamics::derivative`] and watch the [`Dynamics::guard_count`] functions of
+///    [`Dynamics::guards`]: an event lies where one changes sign;
+/// 3. at an event (located to the driver's accuracy), [`Dynamics::update_modes`] on the
+///    state there, then restart the integrator from the state it returns (the derivative
+///    jumps: a multistep method starts again at order 1);
+/// 4. restart likewise at every time of [`Dynamics::breakpoints`] (signals with a kink or a
+///    jump), without a mode update;
+/// 5. after every accepted step, [`Dynamics::take_failure`]: an element that failed inside
+///    the right-hand side (a law out of its domain) ends the run with its error.
+///
+/// [`Dynamics::pin_locks`] alone removes the drift of a stuck element's relative rate (the
+/// lock holds the relative acceleration at zero; a fixed-step driver may pin after each step).
+/// A driver that skips the guards integrates the modes found at the start, which is wrong as
+/// soon as an element should switch.
 #[derive(Debug, Clone)]
 pub struct Dynamics {
     pub(crate) model: Model,
@@ -151,8 +175,9 @@ impl Dynamics {
         )
     }
 
-    /// The current mode of every element with guards, as (element, mode).
-    pub(crate) fn modes(&self) -> Vec<(String, &'static str)> {
+    /// The current mode of every element with guards, as (element name, mode name), in
+    /// element order.
+    pub fn modes(&self) -> Vec<(String, &'static str)> {
         self.model
             .elements
             .iter()
@@ -161,14 +186,10 @@ impl Dynamics {
             .collect()
     }
 
-    /// Number of guard functions over all elements (at least one, a constant, for the solver).
-    pub(crate) fn guard_count(&self) -> usize {
-        self.model
-            .elements
-            .iter()
-            .map(|e| e.guard_count())
-            .sum::<usize>()
-            .max(1)
+    /// Number of guard functions over all elements (the length of [`Dynamics::guards`]'s
+    /// output); zero for a model without events, which needs no root finding.
+    pub fn guard_count(&self) -> usize {
+        self.model.elements.iter().map(|e| e.guard_count()).sum()
     }
 
     /// Sets q, u from the state, applies prescribed motions and runs forward kinematics.
@@ -401,9 +422,11 @@ impl Dynamics {
         }
     }
 
-    /// Makes every active lock's relative rate exactly zero by the smallest mass-weighted
-    /// change of the free rates (a tiny impulse), as a stuck element demands after an event.
-    pub(crate) fn pin_locks(&mut self, t: f64, x: &mut [f64]) {
+    /// Makes every active lock's relative rate exactly zero in `x` by the smallest
+    /// mass-weighted change of the free rates (a tiny impulse), as a stuck element demands
+    /// after an event; positions and the elements' states are left alone, and so is `x` when
+    /// no element is stuck. [`Dynamics::update_modes`] calls it.
+    pub fn pin_locks(&mut self, t: f64, x: &mut [f64]) {
         let n = self.model.tree.dof_count;
         self.solve(t, x);
         let m = self.lock_count;
@@ -458,8 +481,13 @@ impl Dynamics {
         self.jvp_backward = backward;
     }
 
-    /// Guard values of all elements at (t, x).
-    pub(crate) fn guards(&mut self, t: f64, x: &[f64], g: &mut [f64]) {
+    /// The guard values of all elements at time `t` and state `x` into `g` (length
+    /// [`Dynamics::guard_count`]): an element's mode is due to change where one of its guards
+    /// changes sign (a sliding mesh's relative speed, a stuck one's lock moment against its
+    /// limit, a contact's clearance). Stuck elements' guards need their lock moments, so with
+    /// a lock in the model this solves the equations of motion (the cost of one
+    /// [`Dynamics::derivative`]).
+    pub fn guards(&mut self, t: f64, x: &[f64], g: &mut [f64]) {
         if self.model.elements.iter().any(|e| e.lock().is_some()) {
             self.solve(t, x); // stuck elements' guards need their lock moments
         } else {
@@ -475,11 +503,13 @@ impl Dynamics {
         }
     }
 
-    /// Lets every element update its mode at (t, x) until the modes are consistent (a stuck
-    /// element may find its lock moment beyond the static limit and slide, which changes the
-    /// others' moments); stuck elements get their relative rate pinned to zero in `x`.
-    /// Returns (element, new mode) for every change.
-    pub(crate) fn update_modes(&mut self, t: f64, x: &mut [f64]) -> Vec<(usize, &'static str)> {
+    /// Lets every element update its mode at time `t` and state `x` until the modes are
+    /// consistent (a stuck element may find its lock moment beyond the static limit and
+    /// slide, which changes the others' moments; at most 20 rounds); stuck elements get their
+    /// relative rate pinned to zero in `x` ([`Dynamics::pin_locks`]). Returns (element index
+    /// in [`Model::elements`], new mode name) for every change, in order; empty when every
+    /// mode was consistent already.
+    pub fn update_modes(&mut self, t: f64, x: &mut [f64]) -> Vec<(usize, &'static str)> {
         let mut changed = vec![];
         for _ in 0..20 {
             self.solve(t, x);
@@ -504,6 +534,14 @@ impl Dynamics {
             self.pin_locks(t, x);
         }
         changed
+    }
+
+    /// The first failure of an element inside the right-hand side since the last call (a law
+    /// evaluated out of its domain, with the time, element and mode), as the error
+    /// [`simulate`](crate::simulate) would end with. A driver checks it after every accepted
+    /// step.
+    pub fn take_failure(&mut self) -> Option<SimulationError> {
+        self.failure.take().map(Failure::into_error)
     }
 
     /// Calls `record` of every element at (t, x), after `derivative`.
