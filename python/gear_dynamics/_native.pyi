@@ -73,6 +73,17 @@ class Model:
     ) -> dict[str, Any]:
         """The frequency response from an element input to a channel: ``{"input", "output",
         "frequency", "magnitude", "phase"}`` (numpy arrays; Hz, output/input unit, degrees)."""
+    def campbell(
+        self,
+        channel: str,
+        speeds: Sequence[float],
+        max_frequency: float = 200.0,
+        max_damping: float = 0.3,
+        rigid_below: float = 1e-3,
+    ) -> dict[str, Any]:
+        """The Campbell diagram along the run: ``{"channel", "speeds", "times", "modes",
+        "orders", "crossings"}`` (modes and orders in Hz at the times ``channel`` reaches
+        ``speeds``; crossings of the modes damped less than ``max_damping``)."""
     def save(self, path: str | os.PathLike[str]) -> None:
         """Writes the model as a JSON model file."""
 

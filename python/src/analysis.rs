@@ -1,7 +1,7 @@
-//! Linear analysis from Python (`Model.modes`, `Model.bode`): gearsim's `analysis` at an
-//! operating point, as dicts and numpy arrays.
+//! Linear analysis from Python (`Model.modes`, `Model.bode`, `Model.campbell`): gearsim's
+//! `analysis` at an operating point or along a run, as dicts and numpy arrays.
 
-use gearsim::analysis;
+use gearsim::analysis::{self, CampbellOptions};
 use gearsim::model::LoadedModel;
 use numpy::PyArray1;
 use planar_mech::linear::ModalOptions;
@@ -44,4 +44,18 @@ pub fn bode<'py>(
     d.set_item("magnitude", PyArray1::from_vec(py, response.magnitude))?;
     d.set_item("phase", PyArray1::from_vec(py, response.phase))?;
     Ok(d)
+}
+
+/// The Campbell diagram of `model` along its run (the GIL released): the modes at the times
+/// `channel` reaches `speeds`, every mesh's excitation orders and their crossings, as a dict
+/// (`gearsim::analysis::Campbell`'s fields).
+pub fn campbell<'py>(
+    py: Python<'py>,
+    model: &LoadedModel,
+    options: &CampbellOptions,
+) -> PyResult<Bound<'py, PyAny>> {
+    let campbell = py
+        .detach(|| analysis::campbell(model, options))
+        .map_err(to_py)?;
+    Ok(pythonize::pythonize(py, &campbell)?)
 }

@@ -262,6 +262,34 @@ impl Model {
         crate::analysis::bode(py, &self.loaded, input, output, &frequencies, at)
     }
 
+    /// The Campbell diagram along the model's run: the modes at the times the channel
+    /// `channel` (e.g. `chassis.vx`) reaches each of `speeds` (in the order the run reaches
+    /// them), every mesh's excitation orders (`<mesh>.mesh`, `<wheel>.order1/2`) and their
+    /// crossings with the modes damped less than `max_damping`: a dict `{"channel"` ((name,
+    /// unit)), `"speeds"`, `"times"`, `"modes"` (per point: `{"frequency"` (Hz), `"damping"`,
+    /// `"lives_in"}`), `"orders"` ((name, Hz per point)), `"crossings"` (`{"mode", "order",
+    /// "speed", "frequency", "damping"}`)`}`. Modes and orders above `max_frequency` Hz are
+    /// left out.
+    #[pyo3(signature = (channel, speeds, max_frequency = 200.0, max_damping = 0.3, rigid_below = 1e-3))]
+    fn campbell<'py>(
+        &self,
+        py: Python<'py>,
+        channel: String,
+        speeds: Vec<f64>,
+        max_frequency: f64,
+        max_damping: f64,
+        rigid_below: f64,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let options = gearsim::analysis::CampbellOptions {
+            channel,
+            speeds,
+            max_frequency,
+            max_damping,
+            modal: planar_mech::linear::ModalOptions { rigid_below },
+        };
+        crate::analysis::campbell(py, &self.loaded, &options)
+    }
+
     /// Writes the model as a JSON model file (the fields as `to_dict` gives them).
     fn save(&self, path: PathBuf) -> PyResult<()> {
         if Format::of(&path) != Some(Format::Json) {
