@@ -87,6 +87,9 @@ pub enum GearsimError {
     Linear(planar_mech::LinearError),
     /// A catalogued law's default cannot be serialised (exit code 1; a bug of that law).
     Catalogue(String),
+    /// An FMU cannot be made: its binary is missing, its description cannot be written
+    /// (exit code 1).
+    Fmu(String),
     /// The results cannot be written (exit code 1).
     Write {
         /// The file.
@@ -114,6 +117,7 @@ impl GearsimError {
             },
             GearsimError::Simulation(_)
             | GearsimError::Catalogue(_)
+            | GearsimError::Fmu(_)
             | GearsimError::Write { .. } => EXIT_RUN,
         }
     }
@@ -145,7 +149,9 @@ impl fmt::Display for GearsimError {
                     kinds.join("|")
                 )
             }
-            GearsimError::Simulation(message) | GearsimError::Catalogue(message) => {
+            GearsimError::Simulation(message)
+            | GearsimError::Catalogue(message)
+            | GearsimError::Fmu(message) => {
                 write!(f, "{message}")
             }
             GearsimError::Write { file, source } => {

@@ -31,6 +31,7 @@ pub mod analysis;
 pub mod catalogue;
 pub mod cli;
 pub mod error;
+pub mod fmu;
 pub mod fuzz;
 pub mod model;
 pub mod plot;

@@ -57,6 +57,18 @@ pub enum Command {
         #[arg(long, value_name = "SECONDS", value_parser = super::monitor::wall_limit)]
         wall_limit: Option<f64>,
     },
+    /// Exports a model file with an `fmu` section as an FMI 2.0 Co-Simulation FMU
+    /// (docs/fmu.md).
+    Fmu {
+        /// The model file.
+        model: PathBuf,
+        /// The FMU to write (`NAME.fmu`; NAME is its model identifier).
+        #[arg(long)]
+        out: PathBuf,
+        /// The `gearsim-fmu` library (default: `libgearsim_fmu.so` beside this executable).
+        #[arg(long)]
+        binary: Option<PathBuf>,
+    },
     /// Checks a model file and prints the model it describes: bodies, elements, channels.
     Check {
         /// The model file.

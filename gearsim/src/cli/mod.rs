@@ -14,6 +14,7 @@
 //! gearsim modes MODEL [--at T] --out DIR                  # modes at an operating point
 //! gearsim campbell MODEL --channel C --speeds A:B:N --out DIR   # modes along a run, orders
 //! gearsim bode MODEL --input I --output O [--at T] --out DIR    # frequency response
+//! gearsim fmu MODEL --out NAME.fmu [--binary LIB]               # FMI 2.0 Co-Simulation FMU
 //! ```
 //!
 //! Exit codes: 0 on success, 2 for wrong input (a bad model file, an unknown law name, bad
@@ -34,6 +35,7 @@
 
 mod analysis;
 mod args;
+mod fmu;
 mod inspect;
 mod laws;
 mod monitor;
@@ -68,6 +70,7 @@ pub fn execute(cli: Cli) -> ExitCode {
             wall_limit,
         } => run::run(&model, &out, format, wall_limit),
         Command::Check { model } => run::check(&model),
+        Command::Fmu { model, out, binary } => fmu::fmu(&model, &out, binary.as_deref()),
         Command::Modes { model, at, out } => analysis::modes(&model, at, &out),
         Command::Campbell {
             model,

@@ -19,6 +19,7 @@
 mod check;
 pub mod component;
 pub mod element;
+pub mod fmu;
 pub mod gear;
 pub mod simulation;
 
@@ -31,6 +32,7 @@ use serde::{Deserialize, Serialize};
 
 pub use component::ComponentSpec;
 pub use element::ElementSpec;
+pub use fmu::{FmuParameter, FmuSpec};
 pub use simulation::SimulationSpec;
 
 use crate::error::GearsimError;
@@ -74,6 +76,9 @@ pub struct ModelFile {
     /// Output selection.
     #[serde(default)]
     pub output: OutputSpec,
+    /// The interface of an exported FMU (`gearsim fmu`, docs/fmu.md).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fmu: Option<FmuSpec>,
 }
 
 /// A model file with the text it was read from.
@@ -103,7 +108,7 @@ impl LoadedModel {
     }
 
     /// An error at `path` of the file.
-    fn error(&self, path: &FieldPath, message: impl Into<String>) -> GearsimError {
+    pub(crate) fn error(&self, path: &FieldPath, message: impl Into<String>) -> GearsimError {
         GearsimError::File(self.source.error_at(path, message))
     }
 
