@@ -254,7 +254,7 @@ impl Instance {
             Ok(run) => {
                 if self.logger.debug {
                     for e in &run.events {
-                        let message = format!("t = {} s: {} → {}", e.time, e.element, e.mode);
+                        let message = format!("t = {:.9} s: {} → {}", e.time, e.element, e.mode);
                         self.logger.log(Status::Ok, "logEvents", &message);
                     }
                 }
