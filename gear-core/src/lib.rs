@@ -34,6 +34,7 @@ mod contact;
 mod error;
 mod kinematics;
 pub mod laws;
+pub mod outline;
 mod pair;
 mod wheel;
 

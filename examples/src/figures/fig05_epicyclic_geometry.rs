@@ -19,7 +19,9 @@ use std::f64::consts::PI;
 use gear_core::{PairGeometry, Wheel, WheelParameters};
 use planar_mech::{simulate, Run, SimulationOptions};
 
-use super::involute_outline::{circle, place, tooth_outline};
+use gear_core::outline::tooth_outline;
+
+use super::drawing::{circle, place};
 use super::mesh_phase::meshing_phase;
 use crate::cli::ExampleArgs;
 use crate::models::epicyclic;
@@ -167,17 +169,18 @@ impl Outlines {
         let origin = (0.0, 0.0);
         Ok(Self {
             sun: place(
-                &tooth_outline(&wheels.sun, psi_s, points_per_flank)?,
+                &tooth_outline(&wheels.sun, psi_s, points_per_flank).map_err(|e| e.to_string())?,
                 origin,
                 pose.sun_phi,
             ),
             planet: place(
-                &tooth_outline(&wheels.planet, psi_p, points_per_flank)?,
+                &tooth_outline(&wheels.planet, psi_p, points_per_flank)
+                    .map_err(|e| e.to_string())?,
                 pose.planet_centre,
                 pose.planet_phi,
             ),
             ring: place(
-                &tooth_outline(&wheels.ring, psi_r, points_per_flank)?,
+                &tooth_outline(&wheels.ring, psi_r, points_per_flank).map_err(|e| e.to_string())?,
                 origin,
                 pose.ring_phi,
             ),

@@ -3,8 +3,8 @@
 
 pub mod car_figures;
 pub mod car_runs;
+pub mod drawing;
 pub mod fig05_epicyclic_geometry;
 pub mod fig10_motor_torques;
-pub mod involute_outline;
 pub use gearsim::study::signal as measures;
 pub mod mesh_phase;

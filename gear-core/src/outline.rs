@@ -1,4 +1,5 @@
-//! The transverse outline of an involute spur wheel, from gear-core's [`Wheel`] data: both
+//! The transverse outline of an involute spur wheel, from its [`Wheel`] data (for drawings,
+//! e.g. the paper's Fig. 5): both
 //! involute flanks of every tooth, the tip arcs and the root arcs (teeth inwards for a ring).
 //!
 //! Tooth thickness at the reference circle s = π m / 2 + 2 x m tan α. At a radius ρ ≥ r_b the
@@ -13,7 +14,32 @@
 
 use std::f64::consts::PI;
 
-use gear_core::{involute, Toothing, Wheel};
+use thiserror::Error;
+
+use crate::{involute, Toothing, Wheel};
+
+/// Why a wheel has no drawable outline.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum OutlineError {
+    /// The teeth are pointed inside the tip circle (β(r_a) ≤ 0).
+    #[error("the teeth are pointed inside the tip circle r_a = {tip_radius} m (tip half angle {half_angle} rad)")]
+    PointedTeeth {
+        /// Tip radius r_a, m.
+        tip_radius: f64,
+        /// Half the tooth's angular thickness there, rad.
+        half_angle: f64,
+    },
+    /// The teeth leave no space at the root circle.
+    #[error("no tooth space left at the root circle r_f = {root_radius} m (tooth half angle {half_angle} rad against half a pitch {half_pitch} rad)")]
+    NoToothSpace {
+        /// Root radius r_f, m.
+        root_radius: f64,
+        /// Half the tooth's angular thickness there, rad.
+        half_angle: f64,
+        /// Half the angular pitch π / z, rad.
+        half_pitch: f64,
+    },
+}
 
 /// Tooth thickness s at the reference circle, m: π m / 2 + 2 x m tan α.
 pub fn reference_tooth_thickness(wheel: &Wheel) -> f64 {
@@ -73,7 +99,7 @@ pub fn tooth_outline(
     wheel: &Wheel,
     phase: f64,
     points_per_flank: usize,
-) -> Result<Vec<(f64, f64)>, String> {
+) -> Result<Vec<(f64, f64)>, OutlineError> {
     let n = points_per_flank.max(2);
     let z = wheel.parameters.teeth as usize;
     let pitch = 2.0 * PI / z as f64;
@@ -83,16 +109,17 @@ pub fn tooth_outline(
         half_thickness_angle(wheel, r_f),
     );
     if tip <= 0.0 {
-        return Err(format!(
-            "the teeth are pointed inside the tip circle r_a = {r_a} m (tip half angle {tip} rad)"
-        ));
+        return Err(OutlineError::PointedTeeth {
+            tip_radius: r_a,
+            half_angle: tip,
+        });
     }
     if root >= 0.5 * pitch {
-        return Err(format!(
-            "no tooth space left at the root circle r_f = {r_f} m (tooth half angle {root} rad \
-             against half a pitch {} rad)",
-            0.5 * pitch
-        ));
+        return Err(OutlineError::NoToothSpace {
+            root_radius: r_f,
+            half_angle: root,
+            half_pitch: 0.5 * pitch,
+        });
     }
     let mut polar: Vec<(f64, f64)> = vec![];
     for k in 0..z {
@@ -129,28 +156,10 @@ pub fn tooth_outline(
     Ok(points)
 }
 
-/// Points of a circle of radius `radius` around `centre`, at most 1° apart, closed.
-pub fn circle(centre: (f64, f64), radius: f64) -> Vec<(f64, f64)> {
-    arc(0.0, 2.0 * PI)
-        .map(|a| (centre.0 + radius * a.cos(), centre.1 + radius * a.sin()))
-        .step_by(2)
-        .chain(std::iter::once((centre.0 + radius, centre.1)))
-        .collect()
-}
-
-/// `points` (in a body frame) rotated by `angle` and moved to `centre`: world coordinates.
-pub fn place(points: &[(f64, f64)], centre: (f64, f64), angle: f64) -> Vec<(f64, f64)> {
-    let (s, c) = angle.sin_cos();
-    points
-        .iter()
-        .map(|&(x, y)| (centre.0 + c * x - s * y, centre.1 + s * x + c * y))
-        .collect()
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-    use gear_core::WheelParameters;
+    use crate::WheelParameters;
 
     fn wheel(z: u32, internal: bool) -> Wheel {
         let p = if internal {
