@@ -59,9 +59,10 @@ mod tree;
 
 pub use body::{BodySpec, Joint, Motion, HOUSING};
 pub use elements::{
-    AppliedForce, AppliedTorque, BearingFriction, ChannelSpec, ElementContext, ForceElement,
-    GearMesh, GearSet, Loads, Motor, PlanarSpringDamper, RotationalElastoBacklash,
-    RotationalSpringDamper, SlipState, StickSlip, TranslationalSpringDamper,
+    Applied, AppliedForce, AppliedTorque, BearingFriction, ChannelSpec, ElementContext,
+    ForceElement, ForceLoad, GearMesh, GearSet, LoadKind, Loads, Motor, PlanarSpringDamper,
+    RotationalElastoBacklash, RotationalSpringDamper, SlipState, StickSlip, TorqueLoad,
+    TranslationalSpringDamper,
 };
 pub use error::{ElementError, LinearError, ModelError, NonFinite, SimulationError, SolverContext};
 pub use linear::{Linearisation, OperatingPoint};

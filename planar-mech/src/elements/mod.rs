@@ -14,7 +14,7 @@ mod rotational_spring_damper;
 mod stick_slip;
 mod translational_spring_damper;
 
-pub use applied_load::{AppliedForce, AppliedTorque};
+pub use applied_load::{Applied, AppliedForce, AppliedTorque, ForceLoad, LoadKind, TorqueLoad};
 pub use bearing_friction::BearingFriction;
 pub use gear_mesh::GearMesh;
 pub use gear_set::GearSet;
