@@ -71,6 +71,23 @@ fn doubles<W: Write>(w: &mut W, values: impl IntoIterator<Item = f64>) -> io::Re
     Ok(())
 }
 
+/// The `dataInfo` columns [matrix, signed row, 0 (linear interpolation), extrapolation]: time,
+/// then each channel in `data_1` (constant) or `data_2`.
+fn data_info(constant: &[bool]) -> io::Result<Vec<[i32; 4]>> {
+    let mut info = vec![[0, 1, 0, -1]];
+    let (mut next_constant, mut next_trajectory) = (2usize, 2usize);
+    for &c in constant {
+        let (matrix, next, extrapolation) = if c {
+            (1, &mut next_constant, 0)
+        } else {
+            (2, &mut next_trajectory, -1)
+        };
+        info.push([matrix, dimension(*next, "dataInfo row")?, 0, extrapolation]);
+        *next += 1;
+    }
+    Ok(info)
+}
+
 impl Run {
     /// Writes the run as a MAT v4 file in the Dymola / OpenModelica trajectory layout
     /// (docs/results.md): `time` and every channel by name, descriptions `[unit]`, channels
@@ -101,22 +118,7 @@ impl Run {
         mut w: W,
         texts: &[(&str, &str)],
     ) -> io::Result<()> {
-        let rows = self.time.len();
-        if self.columns.len() != self.channels.len() {
-            return Err(invalid(format!(
-                "MAT v4: {} channels but {} columns",
-                self.channels.len(),
-                self.columns.len()
-            )));
-        }
-        for ((name, _), column) in self.channels.iter().zip(&self.columns) {
-            if column.len() != rows {
-                return Err(invalid(format!(
-                    "MAT v4: channel `{name}` has {} values for {rows} time points",
-                    column.len()
-                )));
-            }
-        }
+        let rows = self.checked_rows()?;
         // Constant channels (bit-identical in every row) go to data_1, the others to data_2.
         let constant: Vec<bool> = self
             .columns
@@ -134,19 +136,7 @@ impl Run {
             .collect();
         let descriptions: Vec<&str> = descriptions.iter().map(String::as_str).collect();
 
-        // dataInfo columns [matrix, signed row, 0 (linear interpolation), extrapolation].
-        let mut info = vec![[0, 1, 0, -1]];
-        let (mut next_constant, mut next_trajectory) = (2usize, 2usize);
-        for &c in &constant {
-            let (matrix, next, extrapolation) = if c {
-                (1, &mut next_constant, 0)
-            } else {
-                (2, &mut next_trajectory, -1)
-            };
-            info.push([matrix, dimension(*next, "dataInfo row")?, 0, extrapolation]);
-            *next += 1;
-        }
-
+        let info = data_info(&constant)?;
         aclass(&mut w)?;
         text_columns(&mut w, "name", &names)?;
         text_columns(&mut w, "description", &descriptions)?;
@@ -157,6 +147,37 @@ impl Run {
             }
         }
 
+        self.write_data(&mut w, &constant, rows)?;
+        for (name, text) in texts {
+            text_columns(&mut w, name, &[text])?;
+        }
+        Ok(())
+    }
+
+    /// The number of rows, checking that every channel has a column of that length.
+    fn checked_rows(&self) -> io::Result<usize> {
+        let rows = self.time.len();
+        if self.columns.len() != self.channels.len() {
+            return Err(invalid(format!(
+                "MAT v4: {} channels but {} columns",
+                self.channels.len(),
+                self.columns.len()
+            )));
+        }
+        for ((name, _), column) in self.channels.iter().zip(&self.columns) {
+            if column.len() != rows {
+                return Err(invalid(format!(
+                    "MAT v4: channel `{name}` has {} values for {rows} time points",
+                    column.len()
+                )));
+            }
+        }
+        Ok(rows)
+    }
+
+    /// `data_1` (start and end time, and the constant channels) and `data_2` (time and the
+    /// other channels, one column per time point).
+    fn write_data<W: Write>(&self, w: &mut W, constant: &[bool], rows: usize) -> io::Result<()> {
         // data_1: (1 + constants) rows × 2 columns: start values, then end values.
         let (start, end) = match (self.time.first(), self.time.last()) {
             (Some(&s), Some(&e)) => (s, e),
@@ -165,37 +186,28 @@ impl Run {
         let constants: Vec<f64> = self
             .columns
             .iter()
-            .zip(&constant)
+            .zip(constant)
             .filter(|(_, &c)| c)
             .map(|(column, _)| column[0])
             .collect();
-        header(&mut w, "data_1", DOUBLE, 1 + constants.len(), 2)?;
-        doubles(
-            &mut w,
-            std::iter::once(start).chain(constants.iter().copied()),
-        )?;
-        doubles(
-            &mut w,
-            std::iter::once(end).chain(constants.iter().copied()),
-        )?;
+        header(w, "data_1", DOUBLE, 1 + constants.len(), 2)?;
+        doubles(w, std::iter::once(start).chain(constants.iter().copied()))?;
+        doubles(w, std::iter::once(end).chain(constants.iter().copied()))?;
 
         // data_2: (1 + trajectories) rows × time points; one column per time point.
         let trajectories: Vec<&[f64]> = self
             .columns
             .iter()
-            .zip(&constant)
+            .zip(constant)
             .filter(|(_, &c)| !c)
             .map(|(column, _)| column.as_slice())
             .collect();
-        header(&mut w, "data_2", DOUBLE, 1 + trajectories.len(), rows)?;
+        header(w, "data_2", DOUBLE, 1 + trajectories.len(), rows)?;
         for (row, &t) in self.time.iter().enumerate() {
             doubles(
-                &mut w,
+                w,
                 std::iter::once(t).chain(trajectories.iter().map(|c| c[row])),
             )?;
-        }
-        for (name, text) in texts {
-            text_columns(&mut w, name, &[text])?;
         }
         Ok(())
     }

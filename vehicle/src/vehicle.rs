@@ -70,12 +70,25 @@ impl Vehicle {
     /// Validates the vehicle and the maneuver and adds every body and element to `m` (which
     /// may hold more, e.g. a drivetrain connected to [`DRIVES`]).
     pub fn add_to(&self, m: &mut ModelBuilder) -> Result<(), VehicleError> {
-        let p = &self.parameters;
-        p.validate()?;
+        self.parameters.validate()?;
         self.maneuver.validate()?;
-        let (a, b, half) = (p.cog_to_front_axle, p.cog_to_rear_axle(), 0.5 * p.track);
-        let v0 = self.maneuver.initial_speed;
-        let w0 = v0 / p.wheel_radius;
+        self.add_chassis(m);
+        self.add_knuckles(m);
+        self.add_drive(m);
+        if let Some(torque) = &self.maneuver.brake {
+            for (brake, wheel) in BRAKES.iter().zip(WHEELS) {
+                m.element(WheelBrake::new(brake, wheel, torque.clone()));
+            }
+        }
+        self.add_free_steering(m);
+        m.element(self.chassis());
+        Ok(())
+    }
+
+    /// The chassis on its planar joint at the initial speed, and the rear hubs fixed to it.
+    fn add_chassis(&self, m: &mut ModelBuilder) {
+        let p = &self.parameters;
+        let (b, half) = (p.cog_to_rear_axle(), 0.5 * p.track);
         m.body(
             BodySpec::new(
                 CHASSIS,
@@ -84,7 +97,7 @@ impl Vehicle {
                 HOUSING,
                 Joint::Planar { offset: [0.0, 0.0] },
             )
-            .moving(&[v0, 0.0, 0.0]),
+            .moving(&[self.maneuver.initial_speed, 0.0, 0.0]),
         );
         for (hub, y) in [(HUBS[2], half), (HUBS[3], -half)] {
             m.body(BodySpec::new(
@@ -98,6 +111,13 @@ impl Vehicle {
                 },
             ));
         }
+    }
+
+    /// The steering knuckles (driven by the steering angle, or free at the initial steer
+    /// angle) and the front hubs behind them by the trail.
+    fn add_knuckles(&self, m: &mut ModelBuilder) {
+        let p = &self.parameters;
+        let (a, half) = (p.cog_to_front_axle, 0.5 * p.track);
         for ((knuckle, hub), y) in KNUCKLES.iter().zip(&HUBS[..2]).zip([half, -half]) {
             let mut spec = BodySpec::new(
                 knuckle,
@@ -125,6 +145,37 @@ impl Vehicle {
                 },
             ));
         }
+    }
+
+    /// Free steering's tie rod and king-pin dampers (where they have stiffness or damping).
+    fn add_free_steering(&self, m: &mut ModelBuilder) {
+        if self.maneuver.steering != SteeringInput::Free {
+            return;
+        }
+        let s = &self.parameters.steering;
+        if s.tie_rod_stiffness > 0.0 || s.tie_rod_damping > 0.0 {
+            m.element(RotationalSpringDamper::new(
+                TIE_ROD,
+                KNUCKLES[0],
+                KNUCKLES[1],
+                s.tie_rod_stiffness,
+                s.tie_rod_damping,
+            ));
+        }
+        if s.damping > 0.0 {
+            for (damper, knuckle) in KING_PIN_DAMPERS.iter().zip(KNUCKLES) {
+                m.element(RotationalSpringDamper::new(
+                    damper, CHASSIS, knuckle, 0.0, s.damping,
+                ));
+            }
+        }
+    }
+
+    /// The wheels, the rear drive flanges on their elastic driveshafts, and the drive: two
+    /// motors, a central motor through the differential, or nothing (an external drive).
+    fn add_drive(&self, m: &mut ModelBuilder) {
+        let p = &self.parameters;
+        let w0 = self.maneuver.initial_speed / p.wheel_radius;
         for wheel in WHEELS {
             m.body(BodySpec::shaft(wheel, p.wheel_inertia).moving(&[w0]));
         }
@@ -153,32 +204,6 @@ impl Vehicle {
             }
             DriveInput::External => {}
         }
-        if let Some(torque) = &self.maneuver.brake {
-            for (brake, wheel) in BRAKES.iter().zip(WHEELS) {
-                m.element(WheelBrake::new(brake, wheel, torque.clone()));
-            }
-        }
-        if self.maneuver.steering == SteeringInput::Free {
-            let s = &p.steering;
-            if s.tie_rod_stiffness > 0.0 || s.tie_rod_damping > 0.0 {
-                m.element(RotationalSpringDamper::new(
-                    TIE_ROD,
-                    KNUCKLES[0],
-                    KNUCKLES[1],
-                    s.tie_rod_stiffness,
-                    s.tie_rod_damping,
-                ));
-            }
-            if s.damping > 0.0 {
-                for (damper, knuckle) in KING_PIN_DAMPERS.iter().zip(KNUCKLES) {
-                    m.element(RotationalSpringDamper::new(
-                        damper, CHASSIS, knuckle, 0.0, s.damping,
-                    ));
-                }
-            }
-        }
-        m.element(self.chassis());
-        Ok(())
     }
 
     /// Validates and builds the model of the vehicle alone.

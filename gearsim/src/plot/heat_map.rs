@@ -354,150 +354,17 @@ fn contour_segments(inside: &[Vec<bool>]) -> Vec<[(usize, usize); 2]> {
 impl<'a> Plan<'a> {
     fn new(map: &'a HeatMap) -> Result<Self, String> {
         let (rows, columns) = grid_shape(map)?;
-        // A non-finite value (a measure that could not be computed) is no value.
-        let values: Vec<Vec<Option<f64>>> = map
-            .values
-            .iter()
-            .map(|row| row.iter().map(|v| v.filter(|v| v.is_finite())).collect())
-            .collect();
-        let mut missing_value = false;
-        for (j, row) in values.iter().enumerate() {
-            for (i, value) in row.iter().enumerate() {
-                match *value {
-                    None => missing_value = true,
-                    Some(v) if map.log_colour && map.classes.is_none() && v <= 0.0 => {
-                        return Err(format!(
-                            "values[{j}][{i}] = {v} is not > 0, as the logarithmic colour \
-                             scale (log_colour) needs"
-                        ))
-                    }
-                    Some(_) => {}
-                }
-            }
-        }
-        let text_of = |v: Option<f64>| v.map_or_else(|| "×".to_string(), significant);
+        let (values, missing_value) = finite_values(map)?;
         let mut legend = vec![];
         let (cells, key) = match &map.classes {
             None => {
-                let finite = values.iter().flatten().flatten().copied();
-                let (low, high) = finite.fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), v| {
-                    (l.min(v), h.max(v))
-                });
-                let scale = (low <= high).then_some(Scale {
-                    low,
-                    high,
-                    log: map.log_colour,
-                });
-                let cells = values
-                    .iter()
-                    .map(|row| {
-                        row.iter()
-                            .map(|&value| match (value, scale) {
-                                (Some(v), Some(scale)) => {
-                                    let fill = viridis(scale.position(v));
-                                    Cell {
-                                        fill,
-                                        text: significant(v),
-                                        ink: ink(fill),
-                                    }
-                                }
-                                _ => Cell {
-                                    fill: MISSING,
-                                    text: "×".into(),
-                                    ink: CROSS_COLOUR,
-                                },
-                            })
-                            .collect()
-                    })
-                    .collect();
-                if missing_value {
-                    legend.push((
-                        "no value".to_string(),
-                        Sample::Cell {
-                            colour: MISSING,
-                            cross: true,
-                        },
-                    ));
-                }
+                let scale = colour_scale(&values, map.log_colour);
+                let cells = value_cells(&values, scale, missing_value, &mut legend);
                 (cells, Key::Bar(scale))
             }
             Some(classes) => {
                 check_shape("classes", classes, rows, columns)?;
-                let mut names: Vec<&str> = map.class_order.iter().map(String::as_str).collect();
-                let mut unclassified = false;
-                for (j, row) in classes.iter().enumerate() {
-                    for (i, class) in row.iter().enumerate() {
-                        match class.as_deref() {
-                            None => unclassified = true,
-                            Some("") => {
-                                return Err(format!(
-                                    "classes[{j}][{i}] is an empty name: use None for no class"
-                                ))
-                            }
-                            Some(name) if !names.contains(&name) => names.push(name),
-                            Some(_) => {}
-                        }
-                    }
-                }
-                if names.len() > HeatMap::MAX_CLASSES {
-                    return Err(format!(
-                        "{} classes, more than the {} the palette can tell apart",
-                        names.len(),
-                        HeatMap::MAX_CLASSES
-                    ));
-                }
-                let cells = classes
-                    .iter()
-                    .zip(&values)
-                    .map(|(class_row, value_row)| {
-                        class_row
-                            .iter()
-                            .zip(value_row)
-                            .map(|(class, &value)| {
-                                let fill = class
-                                    .as_deref()
-                                    .and_then(|c| names.iter().position(|&n| n == c))
-                                    .map_or(MISSING, class_colour);
-                                Cell {
-                                    fill,
-                                    text: text_of(value),
-                                    ink: if value.is_some() {
-                                        ink(fill)
-                                    } else {
-                                        CROSS_COLOUR
-                                    },
-                                }
-                            })
-                            .collect()
-                    })
-                    .collect();
-                for (k, name) in names.iter().enumerate() {
-                    legend.push((
-                        name.to_string(),
-                        Sample::Cell {
-                            colour: class_colour(k),
-                            cross: false,
-                        },
-                    ));
-                }
-                if unclassified {
-                    legend.push((
-                        "no class".into(),
-                        Sample::Cell {
-                            colour: MISSING,
-                            cross: false,
-                        },
-                    ));
-                }
-                if missing_value {
-                    legend.push((
-                        "no value".into(),
-                        Sample::Cell {
-                            colour: (255, 255, 255),
-                            cross: true,
-                        },
-                    ));
-                }
+                let cells = class_cells(map, classes, &values, missing_value, &mut legend)?;
                 (cells, Key::Classes)
             }
         };
@@ -529,6 +396,185 @@ impl<'a> Plan<'a> {
     fn legend_entries(&self) -> Vec<(&str, Sample)> {
         self.legend.iter().map(|(t, s)| (t.as_str(), *s)).collect()
     }
+}
+
+/// Values by row (bottom to top), then column.
+type Grid<T> = Vec<Vec<T>>;
+
+/// The map's values with every non-finite value (a measure that could not be computed) as no
+/// value, and whether any cell has no value; a value ≤ 0 on a logarithmic colour scale is an
+/// error.
+fn finite_values(map: &HeatMap) -> Result<(Grid<Option<f64>>, bool), String> {
+    let values: Grid<Option<f64>> = map
+        .values
+        .iter()
+        .map(|row| row.iter().map(|v| v.filter(|v| v.is_finite())).collect())
+        .collect();
+    let mut missing_value = false;
+    for (j, row) in values.iter().enumerate() {
+        for (i, value) in row.iter().enumerate() {
+            match *value {
+                None => missing_value = true,
+                Some(v) if map.log_colour && map.classes.is_none() && v <= 0.0 => {
+                    return Err(format!(
+                        "values[{j}][{i}] = {v} is not > 0, as the logarithmic colour \
+                         scale (log_colour) needs"
+                    ))
+                }
+                Some(_) => {}
+            }
+        }
+    }
+    Ok((values, missing_value))
+}
+
+/// The colour scale over the values (`None` without any value).
+fn colour_scale(values: &[Vec<Option<f64>>], log: bool) -> Option<Scale> {
+    let finite = values.iter().flatten().flatten().copied();
+    let (low, high) = finite.fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), v| {
+        (l.min(v), h.max(v))
+    });
+    (low <= high).then_some(Scale { low, high, log })
+}
+
+/// Cells coloured by value on the colour scale, a grey "×" without a value (then a legend
+/// entry for it).
+fn value_cells(
+    values: &[Vec<Option<f64>>],
+    scale: Option<Scale>,
+    missing_value: bool,
+    legend: &mut Vec<(String, Sample)>,
+) -> Vec<Vec<Cell>> {
+    let cells = values
+        .iter()
+        .map(|row| {
+            row.iter()
+                .map(|&value| match (value, scale) {
+                    (Some(v), Some(scale)) => {
+                        let fill = viridis(scale.position(v));
+                        Cell {
+                            fill,
+                            text: significant(v),
+                            ink: ink(fill),
+                        }
+                    }
+                    _ => Cell {
+                        fill: MISSING,
+                        text: "×".into(),
+                        ink: CROSS_COLOUR,
+                    },
+                })
+                .collect()
+        })
+        .collect();
+    if missing_value {
+        legend.push((
+            "no value".to_string(),
+            Sample::Cell {
+                colour: MISSING,
+                cross: true,
+            },
+        ));
+    }
+    cells
+}
+
+/// The class names in legend order: `class_order` first, then by first appearance; whether a
+/// cell has no class. An empty name or more classes than the palette has is an error.
+fn class_names<'m>(
+    map: &'m HeatMap,
+    classes: &'m [Vec<Option<String>>],
+) -> Result<(Vec<&'m str>, bool), String> {
+    let mut names: Vec<&str> = map.class_order.iter().map(String::as_str).collect();
+    let mut unclassified = false;
+    for (j, row) in classes.iter().enumerate() {
+        for (i, class) in row.iter().enumerate() {
+            match class.as_deref() {
+                None => unclassified = true,
+                Some("") => {
+                    return Err(format!(
+                        "classes[{j}][{i}] is an empty name: use None for no class"
+                    ))
+                }
+                Some(name) if !names.contains(&name) => names.push(name),
+                Some(_) => {}
+            }
+        }
+    }
+    if names.len() > HeatMap::MAX_CLASSES {
+        return Err(format!(
+            "{} classes, more than the {} the palette can tell apart",
+            names.len(),
+            HeatMap::MAX_CLASSES
+        ));
+    }
+    Ok((names, unclassified))
+}
+
+/// Cells coloured by class with their value as text, and the legend of the classes (and of
+/// no class, no value).
+fn class_cells(
+    map: &HeatMap,
+    classes: &[Vec<Option<String>>],
+    values: &[Vec<Option<f64>>],
+    missing_value: bool,
+    legend: &mut Vec<(String, Sample)>,
+) -> Result<Vec<Vec<Cell>>, String> {
+    let (names, unclassified) = class_names(map, classes)?;
+    let text_of = |v: Option<f64>| v.map_or_else(|| "×".to_string(), significant);
+    let cells = classes
+        .iter()
+        .zip(values)
+        .map(|(class_row, value_row)| {
+            class_row
+                .iter()
+                .zip(value_row)
+                .map(|(class, &value)| {
+                    let fill = class
+                        .as_deref()
+                        .and_then(|c| names.iter().position(|&n| n == c))
+                        .map_or(MISSING, class_colour);
+                    Cell {
+                        fill,
+                        text: text_of(value),
+                        ink: if value.is_some() {
+                            ink(fill)
+                        } else {
+                            CROSS_COLOUR
+                        },
+                    }
+                })
+                .collect()
+        })
+        .collect();
+    for (k, name) in names.iter().enumerate() {
+        legend.push((
+            name.to_string(),
+            Sample::Cell {
+                colour: class_colour(k),
+                cross: false,
+            },
+        ));
+    }
+    if unclassified {
+        legend.push((
+            "no class".into(),
+            Sample::Cell {
+                colour: MISSING,
+                cross: false,
+            },
+        ));
+    }
+    if missing_value {
+        legend.push((
+            "no value".into(),
+            Sample::Cell {
+                colour: (255, 255, 255),
+                cross: true,
+            },
+        ));
+    }
+    Ok(cells)
 }
 
 /// Width and height (px) of `text` in `font`.

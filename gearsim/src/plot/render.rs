@@ -3,6 +3,7 @@
 use std::error::Error;
 use std::path::Path;
 
+use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::element::{DashedPathElement, PathElement};
 use plotters::prelude::*;
@@ -374,6 +375,54 @@ fn tick(value: f64, span: f64) -> String {
     without_trailing_zeros(format!("{value:.decimals$}"))
 }
 
+/// Draws the panel's series clipped to `rect`, each labelled for the chart's own legend when
+/// `labelled` (the legend is drawn inside the plot).
+fn draw_series<'a, DB: DrawingBackend + 'a>(
+    chart: &mut ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
+    panel: &Panel,
+    rect: &Rect,
+    labelled: bool,
+) -> Result<(), Box<dyn Error>>
+where
+    DB::ErrorType: 'static,
+{
+    for (i, series) in panel.series.iter().enumerate() {
+        let sample = Sample::of(series, i);
+        let annotation = match sample {
+            Sample::Fill(colour) | Sample::Cell { colour, .. } => {
+                let style = fill_style(colour);
+                let polygons = visible_polygons(&series.points, rect);
+                chart.draw_series(polygons.into_iter().map(|p| Polygon::new(p, style)))?
+            }
+            Sample::Line(style) => {
+                let (r, g, b) = style.colour;
+                let stroke = RGBColor(r, g, b).stroke_width(style.width);
+                let pieces = visible_pieces(&series.points, rect);
+                match style.dash.pattern() {
+                    None => chart
+                        .draw_series(pieces.into_iter().map(|p| PathElement::new(p, stroke)))?,
+                    Some((dash, gap)) => {
+                        let scale = style.width.max(1);
+                        let (dash, gap) = ((dash * scale / 2).max(1), (gap * scale / 2).max(1));
+                        chart.draw_series(
+                            pieces
+                                .into_iter()
+                                .map(|p| DashedPathElement::new(p, dash, gap, stroke)),
+                        )?
+                    }
+                }
+            }
+        };
+        if !series.legend.is_empty() && labelled {
+            annotation
+                .label(series.legend.as_str())
+                .legend(move |p| sample.element::<DB>(p));
+        }
+    }
+    Ok(())
+}
+
+/// Draws one panel: title, axes with their ticks, series, legend.
 fn draw_panel<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     panel: &Panel,
@@ -422,39 +471,7 @@ where
         y0: y.0,
         y1: y.1,
     };
-    for (i, series) in panel.series.iter().enumerate() {
-        let sample = Sample::of(series, i);
-        let annotation = match sample {
-            Sample::Fill(colour) | Sample::Cell { colour, .. } => {
-                let style = fill_style(colour);
-                let polygons = visible_polygons(&series.points, &rect);
-                chart.draw_series(polygons.into_iter().map(|p| Polygon::new(p, style)))?
-            }
-            Sample::Line(style) => {
-                let (r, g, b) = style.colour;
-                let stroke = RGBColor(r, g, b).stroke_width(style.width);
-                let pieces = visible_pieces(&series.points, &rect);
-                match style.dash.pattern() {
-                    None => chart
-                        .draw_series(pieces.into_iter().map(|p| PathElement::new(p, stroke)))?,
-                    Some((dash, gap)) => {
-                        let scale = style.width.max(1);
-                        let (dash, gap) = ((dash * scale / 2).max(1), (gap * scale / 2).max(1));
-                        chart.draw_series(
-                            pieces
-                                .into_iter()
-                                .map(|p| DashedPathElement::new(p, dash, gap, stroke)),
-                        )?
-                    }
-                }
-            }
-        };
-        if !series.legend.is_empty() && outside == 0 {
-            annotation
-                .label(series.legend.as_str())
-                .legend(move |p| sample.element::<DB>(p));
-        }
-    }
+    draw_series(&mut chart, panel, &rect, outside == 0)?;
     if entries.is_empty() {
         return Ok(());
     }

@@ -239,12 +239,6 @@ impl Observed<'_> {
 impl Measure {
     /// The measure's value for `o`; an error names the missing channel.
     pub fn evaluate(&self, o: &Observed) -> Result<f64, String> {
-        let window = |u: &Uniform, from: f64, to: f64| -> Vec<f64> {
-            (0..u.values.len())
-                .filter(|&k| (from..=to).contains(&u.time(k)))
-                .map(|k| u.values[k])
-                .collect()
-        };
         Ok(match self {
             Measure::Oscillation {
                 channel,
@@ -296,27 +290,8 @@ impl Measure {
                 per_second,
                 from,
                 to,
-            } => {
-                let rows = o.rows(channel, *from, *to)?;
-                let entries = rows
-                    .windows(2)
-                    .filter(|w| w[1].1 == 0.0 && w[0].1 != 0.0)
-                    .count() as f64;
-                if *per_second {
-                    entries / (o.end(*to) - from).max(f64::MIN_POSITIVE)
-                } else {
-                    entries
-                }
-            }
-            Measure::StuckFraction { channel, from, to } => {
-                let rows = o.rows(channel, *from, *to)?;
-                let stuck: f64 = rows
-                    .windows(2)
-                    .filter(|w| w[0].1 == 0.0)
-                    .map(|w| w[1].0 - w[0].0)
-                    .sum();
-                stuck / (o.end(*to) - from).max(f64::MIN_POSITIVE)
-            }
+            } => stick_phases(o, channel, *per_second, *from, *to)?,
+            Measure::StuckFraction { channel, from, to } => stuck_fraction(o, channel, *from, *to)?,
             Measure::MaxAbs {
                 channel,
                 minus,
@@ -324,16 +299,15 @@ impl Measure {
                 sliding,
                 from,
                 to,
-            } => {
-                let x = o.channel(channel)?;
-                let m = minus.as_deref().map(|n| o.channel(n)).transpose()?;
-                let s = sliding.as_deref().map(|n| o.channel(n)).transpose()?;
-                (0..x.len())
-                    .filter(|&k| (*from..=*to).contains(&o.run.time[k]))
-                    .filter(|&k| s.is_none_or(|s| s[k] != 0.0))
-                    .map(|k| (scale * (x[k] - m.map_or(0.0, |m| m[k]))).abs())
-                    .fold(0.0, f64::max)
-            }
+            } => max_abs(
+                o,
+                channel,
+                minus.as_deref(),
+                *scale,
+                sliding.as_deref(),
+                *from,
+                *to,
+            )?,
             Measure::Events { element } => match element {
                 None => o.run.events.len() as f64,
                 Some(e) => o.run.events.iter().filter(|ev| ev.element == *e).count() as f64,
@@ -342,6 +316,67 @@ impl Measure {
             Measure::Steps => o.run.statistics.steps as f64,
         })
     }
+}
+
+/// The values of `u` at its grid times within [from, to].
+fn window(u: &Uniform, from: f64, to: f64) -> Vec<f64> {
+    (0..u.values.len())
+        .filter(|&k| (from..=to).contains(&u.time(k)))
+        .map(|k| u.values[k])
+        .collect()
+}
+
+/// How often the mode channel enters stuck (value 0 after non-zero) within [from, to], or
+/// that count per second.
+fn stick_phases(
+    o: &Observed,
+    channel: &str,
+    per_second: bool,
+    from: f64,
+    to: f64,
+) -> Result<f64, String> {
+    let rows = o.rows(channel, from, to)?;
+    let entries = rows
+        .windows(2)
+        .filter(|w| w[1].1 == 0.0 && w[0].1 != 0.0)
+        .count() as f64;
+    Ok(if per_second {
+        entries / (o.end(to) - from).max(f64::MIN_POSITIVE)
+    } else {
+        entries
+    })
+}
+
+/// The share of [from, to] the mode channel spends stuck (value 0).
+fn stuck_fraction(o: &Observed, channel: &str, from: f64, to: f64) -> Result<f64, String> {
+    let rows = o.rows(channel, from, to)?;
+    let stuck: f64 = rows
+        .windows(2)
+        .filter(|w| w[0].1 == 0.0)
+        .map(|w| w[1].0 - w[0].0)
+        .sum();
+    Ok(stuck / (o.end(to) - from).max(f64::MIN_POSITIVE))
+}
+
+/// max |scale (x − minus)| over the rows within [from, to], only where the `sliding` mode
+/// channel is non-zero if one is given.
+fn max_abs(
+    o: &Observed,
+    channel: &str,
+    minus: Option<&str>,
+    scale: f64,
+    sliding: Option<&str>,
+    from: f64,
+    to: f64,
+) -> Result<f64, String> {
+    let x = o.channel(channel)?;
+    let m = minus.map(|n| o.channel(n)).transpose()?;
+    let s = sliding.map(|n| o.channel(n)).transpose()?;
+    Ok((0..x.len())
+        .filter(|&k| (from..=to).contains(&o.run.time[k]))
+        .filter(|&k| s.is_none_or(|s| s[k] != 0.0))
+        .map(|k| (scale * (x[k] - m.map_or(0.0, |m| m[k]))).abs())
+        .fold(0.0, f64::max))
 }
 
 #[cfg(test)]
