@@ -392,38 +392,39 @@ fn an_unknown_output_channel_is_named() {
 }
 
 #[test]
-fn special_files_and_huge_results_are_refused_before_any_work() {
-    let started = std::time::Instant::now();
-    // A device that never ends, with a model's extension.
-    let dir = temp_dir("special");
-    let zero = dir.join("zero.json");
-    let _ = std::fs::remove_file(&zero);
-    std::os::unix::fs::symlink("/dev/zero", &zero).unwrap();
-    let o = gearsim(&[
-        "run",
-        zero.to_str().unwrap(),
-        "--out",
-        dir.to_str().unwrap(),
-    ]);
-    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
-    assert!(stderr(&o).contains("not a regular file"), "{}", stderr(&o));
-    // A file larger than the limit.
-    let big = dir.join("big.json");
-    std::fs::write(
-        &big,
-        vec![b' '; (gearsim::source::MAX_FILE_SIZE + 1) as usize],
-    )
-    .unwrap();
-    let o = gearsim(&["run", big.to_str().unwrap(), "--out", dir.to_str().unwrap()]);
-    assert_eq!(o.status.code(), Some(2));
-    assert!(
-        stderr(&o).contains("larger than the limit of 16 MiB"),
-        "{}",
-        stderr(&o)
-    );
-    // An output grid of 5e10 rows.
-    let text = SPUR_PAIR.replace(r#""output_interval": 1e-3"#, r#""output_interval": 1e-12"#);
-    let err = bad("grid.json", &text, 20, "simulation.output_interval");
-    assert!(err.contains("exceeds the budget"), "{err}");
-    assert!(started.elapsed().as_secs_f64() < 5.0);
+fn a_write_error_on_stdout_is_a_failure() {
+    let dir = temp_dir("full");
+    let model = write(&dir, "pair.json", SPUR_PAIR);
+    let full = || {
+        std::fs::OpenOptions::new()
+            .write(true)
+            .open("/dev/full")
+            .unwrap()
+    };
+    let run = |args: &[&str]| {
+        Command::new(env!("CARGO_BIN_EXE_gearsim"))
+            .args(args)
+            .stdout(full())
+            .output()
+            .unwrap()
+    };
+    // A listing, and a run whose result is written but whose report is not.
+    let out = dir.join("out");
+    for args in [
+        vec!["laws"],
+        vec![
+            "run",
+            model.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ],
+    ] {
+        let o = run(&args);
+        assert_eq!(o.status.code(), Some(1), "{args:?}: {}", stderr(&o));
+        assert!(
+            stderr(&o).contains("cannot write to stdout: No space left on device"),
+            "{}",
+            stderr(&o)
+        );
+    }
 }

@@ -2,7 +2,8 @@
 //! shipped model file per class of failure once found — runaway memory, runs only
 //! `max_steps` stopped, the tiny-backlash cliff, breakpoints at the time resolution, silent
 //! acceptance — each with its exit code, a fragment of its message and a time limit: an error
-//! within 1 s naming the field, a run within 10 s.
+//! within 1 s naming the field, a run within 10 s; special and oversized files refused unread
+//! within 1 s; `--wall-limit` stopping a long run.
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
@@ -263,23 +264,60 @@ fn every_class_of_hostile_file_fails_fast_or_runs_in_time() {
 }
 
 #[test]
-fn a_pipe_is_refused_before_it_is_read() {
-    let dir = temp_dir("fifo");
-    let fifo = dir.join("model.json");
-    let _ = std::fs::remove_file(&fifo);
-    let made = Command::new("mkfifo").arg(&fifo).status().unwrap();
-    assert!(made.success());
-    let started = Instant::now();
-    let o = gearsim(&[
-        "run",
-        fifo.to_str().unwrap(),
-        "--out",
-        dir.to_str().unwrap(),
-    ]);
-    assert_eq!(o.status.code(), Some(2));
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert!(err.contains("not a regular file"), "{err}");
-    assert!(started.elapsed().as_secs_f64() < 1.0);
+fn special_and_oversized_files_are_refused_unread_within_a_second() {
+    let dir = temp_dir("special");
+    let path = |name: &str| {
+        let p = dir.join(name);
+        let _ = std::fs::remove_file(&p);
+        p
+    };
+    // A device that never ends, with a model's extension (it took 2 GB before failing).
+    let zero = path("zero.json");
+    std::os::unix::fs::symlink("/dev/zero", &zero).unwrap();
+    // A pipe no one writes to (it blocked forever), as a model and as a study.
+    let fifo = path("fifo.json");
+    let study = path("study-fifo.json");
+    for f in [&fifo, &study] {
+        assert!(Command::new("mkfifo").arg(f).status().unwrap().success());
+    }
+    // A folder and a file one byte over the limit.
+    let folder = dir.join("folder.json");
+    std::fs::create_dir_all(&folder).unwrap();
+    let big = path("big.json");
+    std::fs::write(
+        &big,
+        vec![b' '; (gearsim::source::MAX_FILE_SIZE + 1) as usize],
+    )
+    .unwrap();
+    let cases: [(&str, &Path, &str); 5] = [
+        ("run", &zero, "not a regular file"),
+        ("run", &fifo, "not a regular file"),
+        ("sweep", &study, "not a regular file"),
+        ("run", &folder, "not a regular file"),
+        ("run", &big, "larger than the limit of 16 MiB"),
+    ];
+    for (command, file, fragment) in cases {
+        let started = Instant::now();
+        let o = gearsim(&[
+            command,
+            file.to_str().unwrap(),
+            "--out",
+            dir.to_str().unwrap(),
+        ]);
+        let wall = started.elapsed().as_secs_f64();
+        let err = String::from_utf8_lossy(&o.stderr);
+        println!(
+            "{command} {}: exit {:?} in {wall:.3} s",
+            file.display(),
+            o.status.code()
+        );
+        assert_eq!(o.status.code(), Some(2), "{err}");
+        assert!(
+            err.contains(&file.display().to_string()) && err.contains(fragment),
+            "{err}"
+        );
+        assert!(wall < 1.0, "{}: {wall} s", file.display());
+    }
 }
 
 #[test]

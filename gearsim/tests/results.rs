@@ -1,9 +1,11 @@
 //! Results carry their provenance: the CSV's sidecar and the MAT file's `provenance` matrix
 //! hold the fully resolved model, the crate versions, the options and the statistics;
 //! re-running the embedded model gives the same result bit for bit. `channels`, `model` and
-//! `plot` read results back; a failed run leaves no stale result, and a run killed while it
-//! writes leaves the complete previous result.
+//! `plot` read results back; a failed run (a failed simulation or a bad file) leaves no stale
+//! result, and a run killed while it writes a CSV or a MAT file leaves the complete previous
+//! result or none.
 
+use std::os::unix::process::ExitStatusExt;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
@@ -190,11 +192,32 @@ fn a_failed_run_removes_the_stale_result() {
         String::from_utf8_lossy(&o.stderr)
     );
     assert!(!dir.join("spin.csv").exists() && !dir.join("spin.provenance.json").exists());
+    // A file that no longer parses removes the result of its name too.
+    write(1_000_000);
+    ok(&gearsim(&[
+        "run",
+        model.to_str().unwrap(),
+        "--out",
+        dir.to_str().unwrap(),
+    ]));
+    std::fs::write(&model, "{\"bodies\": [").unwrap();
+    let o = gearsim(&[
+        "run",
+        model.to_str().unwrap(),
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(!dir.join("spin.csv").exists() && !dir.join("spin.provenance.json").exists());
 }
 
-#[test]
-fn a_run_killed_while_writing_leaves_the_previous_result_whole() {
-    let dir = temp_dir("killed");
+/// Runs `gearsim run` of a 10 MB result in `format` to completion once, then starts it again
+/// and kills it (SIGKILL) `delays.len()` times, each time that long after its temporary file
+/// appeared, i.e. while it writes: under the final name there must be the complete previous
+/// result, or none — never a part (or, where the run finished before the kill, the complete
+/// new one). Returns how many kills caught the run writing.
+fn kill_while_writing(format: &str, delays_ms: &[u64]) -> usize {
+    let dir = temp_dir(&format!("killed-{format}"));
     let model = dir.join("long.json");
     // 200 001 rows of a shaft on a spring: a result of about 10 MB, written for tens of ms.
     std::fs::write(
@@ -211,10 +234,14 @@ fn a_run_killed_while_writing_leaves_the_previous_result_whole() {
         model.to_str().unwrap(),
         "--out",
         dir.to_str().unwrap(),
+        "--format",
+        format,
     ];
     ok(&gearsim(&args));
-    let csv = dir.join("long.csv");
-    let previous = std::fs::read(&csv).unwrap();
+    let result = dir.join(format!("long.{format}"));
+    let side = dir.join("long.provenance.json");
+    let mut previous = std::fs::read(&result).unwrap();
+    let mut previous_side = std::fs::read(&side).ok();
     assert!(previous.len() > 5_000_000, "{}", previous.len());
     let temporary = |dir: &Path| {
         std::fs::read_dir(dir)
@@ -222,26 +249,40 @@ fn a_run_killed_while_writing_leaves_the_previous_result_whole() {
             .any(|e| e.unwrap().file_name().to_string_lossy().ends_with(".tmp"))
     };
     let mut killed_while_writing = 0;
-    for _ in 0..5 {
+    for &delay in delays_ms {
         let mut child = Command::new(env!("CARGO_BIN_EXE_gearsim"))
             .args(args)
             .stdout(std::process::Stdio::null())
             .spawn()
             .unwrap();
-        // Kill it as soon as its temporary result appears, i.e. while it writes.
         while !temporary(&dir) && child.try_wait().unwrap().is_none() {
             std::thread::yield_now();
         }
-        if child.try_wait().unwrap().is_none() {
-            killed_while_writing += 1;
-        }
+        std::thread::sleep(std::time::Duration::from_millis(delay));
+        let writing = child.try_wait().unwrap().is_none() && temporary(&dir);
         child.kill().unwrap();
-        child.wait().unwrap();
-        if let Ok(now) = std::fs::read(&csv) {
-            assert!(
-                now == previous,
-                "a torn or changed result under the final name"
-            );
+        let status = child.wait().unwrap();
+        if status.success() {
+            // It finished before the kill: the complete new result — the same CSV bytes, a MAT
+            // file of the same size to within its embedded provenance's new wall time.
+            let new = std::fs::read(&result).unwrap();
+            match format {
+                "csv" => assert!(new == previous),
+                _ => assert!(new.len().abs_diff(previous.len()) < 64, "{}", new.len()),
+            }
+            previous = new;
+            previous_side = std::fs::read(&side).ok();
+            continue;
+        }
+        assert_eq!(status.signal(), Some(9), "{status:?}");
+        killed_while_writing += usize::from(writing);
+        match std::fs::read(&result) {
+            Ok(now) => assert!(now == previous, "{format}: a torn or changed result"),
+            Err(e) => assert_eq!(e.kind(), std::io::ErrorKind::NotFound),
+        }
+        // A CSV's provenance is the previous one or none, never a new one beside the old CSV.
+        if let Ok(now) = std::fs::read(&side) {
+            assert_eq!(Some(now), previous_side, "{format}: a changed sidecar");
         }
         for e in std::fs::read_dir(&dir).unwrap() {
             let name = e.unwrap().file_name();
@@ -250,5 +291,18 @@ fn a_run_killed_while_writing_leaves_the_previous_result_whole() {
             }
         }
     }
-    assert!(killed_while_writing > 0, "no run was caught writing");
+    killed_while_writing
+}
+
+#[test]
+fn a_run_killed_while_writing_leaves_the_previous_result_whole() {
+    let delays = [0, 0, 1, 2, 5, 10, 20];
+    for format in ["csv", "mat"] {
+        let caught = kill_while_writing(format, &delays);
+        println!(
+            "{format}: {caught} of {} kills caught the run writing",
+            delays.len()
+        );
+        assert!(caught > 0, "{format}: no run was caught writing");
+    }
 }

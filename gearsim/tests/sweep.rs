@@ -1,5 +1,5 @@
-//! `gearsim sweep`: the same table for any thread count and for shards run as separate
-//! processes and merged; a failing case is recorded and the study finishes; re-running skips
+//! `gearsim sweep`: the same table for any thread count (also for the shipped studies, in
+//! miniature) and for shards run as separate processes and merged; a failing case is recorded and the study finishes; re-running skips
 //! finished cases; bad study files are placed errors with exit code 2.
 
 use std::path::{Path, PathBuf};
@@ -265,4 +265,40 @@ fn bad_study_files_name_the_field() {
         "classes[0].when[0].column",
         "no measure `rms`",
     );
+}
+
+#[test]
+fn every_shipped_study_gives_the_same_table_on_one_and_two_threads() {
+    let studies = Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples/studies");
+    let dir = temp_dir("shipped");
+    for entry in std::fs::read_dir(&studies).unwrap() {
+        let path = entry.unwrap().path();
+        let text = std::fs::read_to_string(&path).unwrap();
+        let mut study: serde_json::Value = serde_json::from_str(&text).unwrap();
+        // The same study in miniature: two values per axis, 0.1 s runs.
+        let base = studies.join(study["base"].as_str().unwrap());
+        study["base"] = serde_json::json!(base.canonicalize().unwrap());
+        study["quick_end_time"] = serde_json::json!(0.1);
+        for axis in study["axes"].as_array_mut().unwrap() {
+            let values = axis
+                .pointer_mut("/values/list")
+                .and_then(|v| v.as_array_mut());
+            values.expect("an axis of listed values").truncate(2);
+            if let Some(labels) = axis.get_mut("labels").and_then(|v| v.as_array_mut()) {
+                labels.truncate(2);
+            }
+        }
+        let name = path.file_name().unwrap();
+        let file = dir.join(name);
+        std::fs::write(&file, study.to_string()).unwrap();
+        let out = |n: usize| dir.join(format!("{}-{n}", name.to_string_lossy()));
+        for n in [1, 2] {
+            let args = ["sweep", file.to_str().unwrap(), "--quick", "--out"];
+            let target = out(n);
+            let mut args = args.to_vec();
+            args.push(target.to_str().unwrap());
+            ok(&gearsim(&args, Some(n)));
+        }
+        assert_eq!(table(&out(1)), table(&out(2)), "{}", path.display());
+    }
 }

@@ -112,7 +112,7 @@ pub fn execute(cli: Cli) -> ExitCode {
         } => inspect::plot(&result, &channels, from, to, &out),
     };
     match result {
-        Ok(text) => match std::io::stdout().write_all(text.as_bytes()) {
+        Ok(text) => match write_stdout(&text) {
             Ok(()) => ExitCode::SUCCESS,
             // A closed pipe (`gearsim laws | head`) is the reader's choice, not an error.
             Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => ExitCode::SUCCESS,
@@ -123,6 +123,14 @@ pub fn execute(cli: Cli) -> ExitCode {
         },
         Err(e) => report(&e),
     }
+}
+
+/// Writes `text` to stdout and flushes it, so that a full disk or a closed descriptor is an
+/// error here and not lost when the buffer is dropped at exit.
+fn write_stdout(text: &str) -> std::io::Result<()> {
+    let mut out = std::io::stdout().lock();
+    out.write_all(text.as_bytes())?;
+    out.flush()
 }
 
 fn report(e: &GearsimError) -> ExitCode {

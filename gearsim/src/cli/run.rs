@@ -7,7 +7,7 @@ use std::time::Instant;
 use super::monitor::RunMonitor;
 use crate::error::GearsimError;
 use crate::model::LoadedModel;
-use crate::result::{write, Format, Provenance};
+use crate::result::{remove, write, Format, Provenance};
 
 /// The file stem of a model path (`scenario` if it has none).
 fn stem(path: &Path) -> String {
@@ -20,36 +20,43 @@ fn stem(path: &Path) -> String {
 /// Reads the model, simulates it, writes `out/<model stem>.<csv|mat>` with its provenance
 /// and returns the report: simulated and wall time, rows, events, solver statistics and the
 /// file. Progress shows on stderr ([`RunMonitor`]); a run longer than `wall_limit` seconds
-/// stops. A model that fails removes a previous result of the same name, so no stale result
-/// looks current.
+/// stops. A run that fails — a bad file, a failed simulation, a result that cannot be
+/// written — removes a previous result of the same name, so no stale result looks current.
 pub fn run(
     model: &Path,
     out: &Path,
     format: Format,
     wall_limit: Option<f64>,
 ) -> Result<String, GearsimError> {
+    let stem = stem(model);
+    let report = simulate(model, out, &stem, format, wall_limit);
+    if report.is_err() {
+        let _ = remove(out, &stem, format);
+    }
+    report
+}
+
+/// [`run`] without the removal of the stale result.
+fn simulate(
+    model: &Path,
+    out: &Path,
+    stem: &str,
+    format: Format,
+    wall_limit: Option<f64>,
+) -> Result<String, GearsimError> {
     let loaded = LoadedModel::read(model)?;
     let resolved = loaded.resolved()?;
-    let stem = stem(model);
-    let target = out.join(format!("{stem}.{}", format.extension()));
     let started = Instant::now();
     let end = loaded.model.simulation.end_time;
-    let mut monitor = RunMonitor::new(&stem, end, wall_limit);
+    let mut monitor = RunMonitor::new(stem, end, wall_limit);
     let run = loaded.run_with(&mut |t| monitor.check(t));
     monitor.finish();
-    let run = match run {
-        Ok(run) => run,
-        Err(e) => {
-            let _ = std::fs::remove_file(&target);
-            let _ = std::fs::remove_file(crate::result::sidecar(&target));
-            return Err(e);
-        }
-    };
+    let run = run?;
     let wall = started.elapsed().as_secs_f64();
     let provenance = Provenance::of(&loaded.source.name, resolved, &run, wall);
     let path =
-        write(&run, &provenance, out, &stem, format).map_err(|source| GearsimError::Write {
-            file: target.clone(),
+        write(&run, &provenance, out, stem, format).map_err(|source| GearsimError::Write {
+            file: out.join(format!("{stem}.{}", format.extension())),
             source,
         })?;
     let mut report = String::new();

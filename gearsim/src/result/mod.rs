@@ -54,10 +54,14 @@ pub fn write(
     let record = serde_json::to_string_pretty(provenance).map_err(std::io::Error::other)?;
     match format {
         Format::Csv => {
-            atomic(&path, |tmp| run.write_csv(tmp))?;
-            atomic(&sidecar(&path), |tmp| {
-                std::fs::write(tmp, record.as_bytes())
+            // The previous sidecar goes before the new CSV comes: a new CSV never stands
+            // beside an old provenance (a kill between the renames leaves a CSV without one).
+            let side = sidecar(&path);
+            atomic(&path, |tmp| {
+                run.write_csv(tmp)?;
+                remove_if_present(&side)
             })?;
+            atomic(&side, |tmp| std::fs::write(tmp, record.as_bytes()))?;
         }
         Format::Mat => atomic(&path, |tmp| {
             let mut w = std::io::BufWriter::new(std::fs::File::create(tmp)?);
@@ -66,6 +70,24 @@ pub fn write(
         })?,
     }
     Ok(path)
+}
+
+/// Removes the result `dir/<stem>.<csv|mat>` (and a CSV's sidecar) if there is one: what a
+/// failed run does, so that no stale result of its name looks current.
+pub fn remove(dir: &Path, stem: &str, format: Format) -> std::io::Result<()> {
+    let path = dir.join(format!("{stem}.{}", format.extension()));
+    remove_if_present(&path)?;
+    match format {
+        Format::Csv => remove_if_present(&sidecar(&path)),
+        Format::Mat => Ok(()),
+    }
+}
+
+fn remove_if_present(path: &Path) -> std::io::Result<()> {
+    match std::fs::remove_file(path) {
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(()),
+        result => result,
+    }
 }
 
 /// Writes `path` through `write` on a temporary sibling, then renames it into place (a
