@@ -89,7 +89,8 @@ pub struct GearMeshSpec {
     /// Total backlash along the line of action, m (default 0).
     #[serde(default)]
     pub backlash: f64,
-    /// Hysteresis w_small of the stick-slip guards, rad/s (default: the element's, 1e-6).
+    /// Speed w_small of the stick-slip machine, rad/s (default: the element's, 1e-6): the mesh
+    /// starts stuck within ±w_small; sliding ends at the zero crossing.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub speed_threshold: Option<f64>,
     /// Hysteresis F_h of the load direction, N (default: the element's, 0.1).

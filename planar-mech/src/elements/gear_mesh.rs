@@ -104,7 +104,8 @@ where
         }
     }
 
-    /// Sets the hysteresis w_small (rad/s) of the stick-slip guards (default 1e-6 rad/s).
+    /// Sets the speed w_small (rad/s, default 1e-6 rad/s) within which the element starts
+    /// stuck; sliding ends at the zero crossing of the relative speed (guard slack 1e-6 w_small).
     pub fn with_speed_threshold(mut self, speed_threshold: f64) -> Self {
         self.speed_threshold = speed_threshold;
         self

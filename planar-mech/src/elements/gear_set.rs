@@ -25,9 +25,12 @@ use crate::GearMesh;
 /// - sliding, each mesh applies its law's sliding friction in its direction sign(r_i)·d.
 ///
 /// The meshes the lock does not hold move by their elastic deflection while the set is stuck
-/// (≈ 1e-5 rad/s under a load ramp); the speed hysteresis w_small should exceed that, or a
-/// mesh may slide against the set's direction right after a break-away (its friction then
-/// briefly feeds power in).
+/// (≈ 1e-5 rad/s under a load ramp); a set of several meshes therefore keeps the hysteresis
+/// w_small on sliding (it ends past ∓w_small, not at the zero crossing as a single mesh's does:
+/// the first mesh's w carries that creep and vibration and would cross zero at once after a
+/// break-away, docs/decisions.md §26). w_small should exceed the creep, or a mesh may slide
+/// against the set's direction right after a break-away (its friction then briefly feeds
+/// power in).
 ///
 /// Flank (backlash) and load-direction modes stay per mesh. Requires the meshes to form one
 /// connected set whose centre lines turn together (one carrier); channels and events are the
@@ -54,7 +57,9 @@ impl GearSet {
         }
     }
 
-    /// Sets the hysteresis w_small (rad/s) of the set's stick-slip guards (default 1e-6 rad/s).
+    /// Sets the hysteresis w_small (rad/s) of the set's stick-slip guards (default 1e-6 rad/s):
+    /// the set starts stuck within ±w_small and, with several meshes, stops sliding past
+    /// ∓w_small (a one-mesh set is its mesh: sliding ends at the zero crossing).
     pub fn with_speed_threshold(mut self, speed_threshold: f64) -> Self {
         self.speed_threshold = speed_threshold;
         self
@@ -176,7 +181,13 @@ impl ForceElement for GearSet {
         }
         self.friction = self.meshes.iter().any(GearMesh::has_stiction).then(|| {
             let [a, b] = self.meshes[0].anchors();
-            StickSlip::new(initial.relative_rotation(a, b).1, self.speed_threshold)
+            let w = initial.relative_rotation(a, b).1;
+            // Members beside the locked mesh creep and vibrate: sliding ends past ∓w_small.
+            if self.meshes.len() > 1 {
+                StickSlip::with_hysteresis(w, self.speed_threshold)
+            } else {
+                StickSlip::new(w, self.speed_threshold)
+            }
         });
         if self.friction.is_none() {
             // Event-free laws: the meshes slide on their own.
