@@ -1,5 +1,5 @@
 //! Linear analysis of model files ([`planar_mech::linear`]): the modes at an operating point,
-//! a Campbell diagram of the modes along a run ([`campbell`]), and Bode responses; tables
+//! a Campbell diagram of the modes along a run ([`campbell()`]), and Bode responses; tables
 //! ([`tables`]) and figures ([`figures`]) of each.
 //!
 //! ```
