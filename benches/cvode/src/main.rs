@@ -33,6 +33,9 @@ struct Args {
     /// Shorten every case to at most this end time, s.
     #[arg(long)]
     end_time: Option<f64>,
+    /// The reference's relative tolerance (a run of ours; atol scaled alike).
+    #[arg(long, default_value_t = 1e-10)]
+    reference_rtol: f64,
     /// Also run CVODE with KLU (a numerically probed pattern, coloured differences).
     #[arg(long)]
     klu: bool,
@@ -151,6 +154,8 @@ fn cpu_time() -> f64 {
 struct Samples {
     columns: Vec<usize>,
     values: Vec<Vec<f64>>,
+    /// The rows the driver recorded (ours: the grid and two rows per event).
+    rows: usize,
 }
 
 impl Samples {
@@ -165,12 +170,14 @@ impl Samples {
         Self {
             columns,
             values: vec![],
+            rows: 0,
         }
     }
 
     /// Our run's rows at the grid times (events add rows between them).
     fn from_run(model: &Model, run: &planar_mech::Run, end: f64, interval: f64) -> Self {
         let mut s = Self::new(model);
+        s.rows = run.time.len();
         let count = (end / interval).round() as usize;
         for k in 0..=count {
             let t = if k >= count { end } else { k as f64 * interval };
@@ -211,7 +218,8 @@ struct Point {
     rhs: usize,
     jacobians: i64,
     events: usize,
-    /// (CPU − RHS time) / RHS time, RHS time = rhs × the mean cost of one.
+    /// (CPU − RHS time − sampling) / RHS time, RHS time = rhs × the mean cost of one,
+    /// sampling = rows × the mean cost of one sample.
     overhead: f64,
 }
 
@@ -220,21 +228,29 @@ fn median(mut v: Vec<f64>) -> f64 {
     v[v.len() / 2]
 }
 
-/// Mean CPU cost of one right-hand side at the consistent initial state, s.
-fn rhs_cost(model: &Model) -> f64 {
+/// Mean CPU costs of one right-hand side and of one output sample (`channel_values`, as
+/// both drivers record) at the consistent initial state, s.
+fn unit_costs(model: &Model) -> (f64, f64) {
     let mut d = Dynamics::new(model.clone());
     let mut x = d.initial_state();
     d.update_modes(0.0, &mut x);
     let mut dx = vec![0.0; x.len()];
-    let mut calls = 0usize;
-    let start = cpu_time();
-    while cpu_time() - start < 0.3 {
-        for _ in 0..100 {
-            d.derivative(1e-3, &x, &mut dx);
+    let mut row = vec![];
+    let mean = |f: &mut dyn FnMut()| {
+        let mut calls = 0usize;
+        let start = cpu_time();
+        while cpu_time() - start < 0.2 {
+            for _ in 0..100 {
+                f();
+            }
+            calls += 100;
         }
-        calls += 100;
-    }
-    (cpu_time() - start) / calls as f64
+        (cpu_time() - start) / calls as f64
+    };
+    let rhs = mean(&mut || d.derivative(1e-3, &x, &mut dx));
+    let mut d = Dynamics::new(model.clone());
+    let sample = mean(&mut || d.channel_values(1e-3, &x, &mut row));
+    (rhs, sample)
 }
 
 fn ours(case: &Case, rtol: f64, repeat: usize) -> (Samples, planar_mech::Statistics, usize, f64) {
@@ -294,7 +310,8 @@ fn sundials(
         times.push(cpu_time() - start);
         result = Some((samples, counts));
     }
-    let (samples, counts) = result.unwrap();
+    let (mut samples, counts) = result.unwrap();
+    samples.rows = samples.values.len();
     (samples, counts, counts.restarts, median(times))
 }
 
@@ -311,21 +328,24 @@ fn main() {
             case.end = case.end.min(end);
         }
         let states = Dynamics::new(case.model.clone()).state_count();
-        let cost = rhs_cost(&case.model);
-        let (reference, ..) = ours(&case, 1e-10, 1);
+        let (cost, sample_cost) = unit_costs(&case.model);
+        let (reference, ..) = ours(&case, args.reference_rtol, 1);
         println!(
-            "\n## {} ({} states, {} guards, {} s, output every {} s; one RHS {:.2} µs)\n",
+            "\n## {} (reference rtol {:.0e}, {} states, {} guards, {} s, output every {} s; one RHS {:.2} µs, one sample {:.2} µs)\n",
             case.name,
+            args.reference_rtol,
             states,
             Dynamics::new(case.model.clone()).guard_count(),
             case.end,
             case.interval,
-            cost * 1e6
+            cost * 1e6,
+            sample_cost * 1e6
         );
         let mut points = vec![];
         for &rtol in &args.rtol {
             let (s, stats, events, cpu) = ours(&case, rtol, args.repeat);
             let rhs_time = stats.rhs_evaluations as f64 * cost;
+            let sampling = s.rows as f64 * sample_cost;
             points.push(Point {
                 solver: "ours (diffsol BDF)",
                 rtol,
@@ -336,7 +356,7 @@ fn main() {
                 rhs: stats.rhs_evaluations,
                 jacobians: stats.jacobian_evaluations as i64,
                 events,
-                overhead: (cpu - rhs_time) / rhs_time,
+                overhead: (cpu - rhs_time - sampling) / rhs_time,
             });
             let mut solvers = vec![(Linear::Dense, "CVODE dense")];
             if args.klu {
@@ -345,6 +365,7 @@ fn main() {
             for (linear, label) in solvers {
                 let (s, counts, restarts, cpu) = sundials(&case, rtol, linear, args.repeat);
                 let rhs_time = counts.rhs as f64 * cost;
+                let sampling = s.rows as f64 * sample_cost;
                 points.push(Point {
                     solver: label,
                     rtol,
@@ -355,7 +376,7 @@ fn main() {
                     rhs: counts.rhs,
                     jacobians: counts.jacobians,
                     events: restarts,
-                    overhead: (cpu - rhs_time) / rhs_time,
+                    overhead: (cpu - rhs_time - sampling) / rhs_time,
                 });
             }
         }
@@ -363,32 +384,41 @@ fn main() {
     }
 }
 
-/// Prints the points and, for each of ours, CVODE dense's CPU time at the same error
-/// (log–log interpolation between its points; outside their range: none).
+/// Prints the points and, for each of ours, each CVODE variant's CPU time at the same error
+/// (log–log interpolation between its points; outside their range: none) divided by ours.
 fn print_table(points: &[Point]) {
-    println!("| solver | rtol | error | CPU ms | steps | rejected | RHS | Jacobians | restarts | overhead | CVODE ÷ ours at equal error |");
-    println!("|---|---|---|---|---|---|---|---|---|---|---|");
-    let mut cvode: Vec<(f64, f64)> = points
+    let variants = ["CVODE dense", "CVODE KLU"];
+    let curves: Vec<Vec<(f64, f64)>> = variants
         .iter()
-        .filter(|p| p.solver == "CVODE dense")
-        .map(|p| (p.error.ln(), p.cpu.ln()))
+        .map(|v| {
+            let mut c: Vec<(f64, f64)> = points
+                .iter()
+                .filter(|p| p.solver == *v)
+                .map(|p| (p.error.ln(), p.cpu.ln()))
+                .collect();
+            c.sort_by(|a, b| a.0.total_cmp(&b.0));
+            c
+        })
         .collect();
-    cvode.sort_by(|a, b| a.0.total_cmp(&b.0));
+    println!("| solver | rtol | error | CPU ms | steps | rejected | RHS | Jacobians | restarts | overhead | dense ÷ ours | KLU ÷ ours |");
+    println!("|---|---|---|---|---|---|---|---|---|---|---|---|");
     for p in points {
-        let ratio = if p.solver.starts_with("ours") {
-            cvode
+        let ratio = |curve: &Vec<(f64, f64)>| {
+            if !p.solver.starts_with("ours") {
+                return String::new();
+            }
+            let e = p.error.ln();
+            curve
                 .windows(2)
-                .find(|w| w[0].0 <= p.error.ln() && p.error.ln() <= w[1].0)
+                .find(|w| w[0].0 <= e && e <= w[1].0)
                 .map(|w| {
-                    let s = (p.error.ln() - w[0].0) / (w[1].0 - w[0].0).max(1e-300);
+                    let s = (e - w[0].0) / (w[1].0 - w[0].0).max(1e-300);
                     format!("{:.2}", (w[0].1 + s * (w[1].1 - w[0].1)).exp() / p.cpu)
                 })
                 .unwrap_or_else(|| "–".into())
-        } else {
-            String::new()
         };
         println!(
-            "| {} | {:.0e} | {:.2e} | {:.1} | {} | {} | {} | {} | {} | {:.2} | {} |",
+            "| {} | {:.0e} | {:.2e} | {:.1} | {} | {} | {} | {} | {} | {:.2} | {} | {} |",
             p.solver,
             p.rtol,
             p.error,
@@ -399,7 +429,8 @@ fn print_table(points: &[Point]) {
             p.jacobians,
             p.events,
             p.overhead,
-            ratio
+            ratio(&curves[0]),
+            ratio(&curves[1])
         );
     }
 }
