@@ -155,7 +155,7 @@ mod tests {
         let e = Eccentricity::new(Wheel::A, -1e-6, 0.0)
             .unwrap_err()
             .to_string();
-        assert!(e.contains("eccentricity") && e.contains("-0.000001"), "{e}");
+        assert!(e.contains("eccentricity") && e.contains("-1e-6"), "{e}");
         let e = Eccentricity::new(Wheel::A, 1e-6, f64::NAN)
             .unwrap_err()
             .to_string();
