@@ -73,22 +73,19 @@ pub fn model_description(
         })
         .collect();
     // ScalarVariable indices are 1-based (FMI 2.0 §2.2.8).
-    let outputs: Vec<Fmi2VariableDependency> = interface
-        .of_kind(|k| matches!(k, VariableKind::Output(_)))
-        .map(|(vr, _)| Fmi2VariableDependency {
-            index: vr as u32 + 1,
-            dependencies: vec![],
-            dependencies_kind: vec![],
-        })
-        .collect();
-    let initial_unknowns = interface
-        .of_kind(|k| matches!(k, VariableKind::Output(_)))
-        .map(|(vr, _)| Fmi2VariableDependency {
-            index: vr as u32 + 1,
-            dependencies: vec![],
-            dependencies_kind: vec![],
-        })
-        .collect();
+    // The outputs, which are also the initial unknowns of a co-simulation FMU.
+    let output_dependencies = || -> Vec<Fmi2VariableDependency> {
+        interface
+            .of_kind(|k| matches!(k, VariableKind::Output(_)))
+            .map(|(vr, _)| Fmi2VariableDependency {
+                index: vr as u32 + 1,
+                dependencies: vec![],
+                dependencies_kind: vec![],
+            })
+            .collect()
+    };
+    let outputs = output_dependencies();
+    let initial_unknowns = output_dependencies();
     let log_categories = LogCategories {
         categories: LOG_CATEGORIES
             .iter()
