@@ -9,23 +9,37 @@
 
 use nalgebra::{Cholesky, DMatrix, DVector, Dyn};
 
+/// Where a rate's row and column live.
+#[derive(Debug, Clone, Copy)]
+enum Place {
+    /// A rate coupled to no other: entry `i` of the single diagonal.
+    Single(usize),
+    /// Row and column `i` of block `b`.
+    Block { b: usize, i: usize },
+}
+
 /// One diagonal block of two or more coupled rates.
 #[derive(Debug, Clone)]
 struct Block {
     /// The rates of the block, ascending.
     rates: Vec<usize>,
+    /// The block of the mass matrix being assembled.
+    matrix: DMatrix<f64>,
     /// The factor of the last [`BlockCholesky::factor`]; `None` before the first.
     factor: Option<Cholesky<f64, Dyn>>,
-    /// Spare storage for the block's matrix.
+    /// Spare storage for the factor.
     spare: DMatrix<f64>,
     /// The right-hand side gathered for the block.
     work: DVector<f64>,
 }
 
-/// The blocks of a mass matrix and their factors; solving does not allocate.
+/// The diagonal blocks of a mass matrix, assembled in place and factorised block by block:
+/// clearing, assembling, factorising and solving touch only the blocks (no n × n storage) and
+/// do not allocate.
 #[derive(Debug, Clone)]
 pub(crate) struct BlockCholesky {
-    /// Rates coupled to no other: M x = b is x = b / M_kk there (rate, M_kk).
+    place: Vec<Place>,
+    /// Rates coupled to no other: (rate, M_kk); M x = b is x = b / M_kk there.
     single: Vec<(usize, f64)>,
     blocks: Vec<Block>,
 }
@@ -55,46 +69,91 @@ impl BlockCholesky {
             let r = find(&mut root, k);
             groups[r].push(k);
         }
+        let mut place = vec![Place::Single(0); rate_count];
         let mut single = vec![];
         let mut blocks = vec![];
         for rates in groups.into_iter().filter(|g| !g.is_empty()) {
             if rates.len() == 1 {
+                place[rates[0]] = Place::Single(single.len());
                 single.push((rates[0], 0.0));
             } else {
                 let n = rates.len();
+                for (i, &k) in rates.iter().enumerate() {
+                    place[k] = Place::Block { b: blocks.len(), i };
+                }
                 blocks.push(Block {
                     rates,
+                    matrix: DMatrix::zeros(n, n),
                     factor: None,
                     spare: DMatrix::zeros(n, n),
                     work: DVector::zeros(n),
                 });
             }
         }
-        Self { single, blocks }
+        Self {
+            place,
+            single,
+            blocks,
+        }
     }
 
-    /// Factorises the blocks of `mass`; false when one is not positive definite (the
-    /// factors are then unusable until the next successful call).
-    pub(crate) fn factor(&mut self, mass: &DMatrix<f64>) -> bool {
-        let mut ok = true;
-        for (k, diagonal) in &mut self.single {
-            *diagonal = mass[(*k, *k)];
-            ok &= *diagonal > 0.0;
+    /// The rates of each block of two or more coupled rates.
+    pub(crate) fn blocks(&self) -> impl Iterator<Item = &[usize]> {
+        self.blocks.iter().map(|b| b.rates.as_slice())
+    }
+
+    /// Sets every entry of the blocks to zero.
+    pub(crate) fn clear(&mut self) {
+        self.single.iter_mut().for_each(|s| s.1 = 0.0);
+        self.blocks.iter_mut().for_each(|b| b.matrix.fill(0.0));
+    }
+
+    /// Adds `value` to entry (k, l); k and l lie in one block (the tree couples no others).
+    pub(crate) fn add(&mut self, k: usize, l: usize, value: f64) {
+        match (self.place[k], self.place[l]) {
+            (Place::Single(s), _) => self.single[s].1 += value,
+            (Place::Block { b, i }, Place::Block { i: j, .. }) => {
+                self.blocks[b].matrix[(i, j)] += value
+            }
+            (Place::Block { .. }, Place::Single(_)) => {
+                debug_assert!(false, "rates {k} and {l} lie in different blocks")
+            }
         }
+    }
+
+    /// Makes rate k prescribed with acceleration `a`: moves its column times `a` to the
+    /// right-hand side `forces`, replaces its row and column by the identity's and sets
+    /// `forces[k] = a`.
+    pub(crate) fn prescribe(&mut self, k: usize, a: f64, forces: &mut [f64]) {
+        match self.place[k] {
+            Place::Single(s) => self.single[s].1 = 1.0,
+            Place::Block { b, i } => {
+                let block = &mut self.blocks[b];
+                for (j, &r) in block.rates.iter().enumerate() {
+                    forces[r] -= block.matrix[(j, i)] * a;
+                    block.matrix[(j, i)] = 0.0;
+                    block.matrix[(i, j)] = 0.0;
+                }
+                block.matrix[(i, i)] = 1.0;
+            }
+        }
+        forces[k] = a;
+    }
+
+    /// Factorises the assembled blocks; false when one is not positive definite (the factors
+    /// are then unusable until the next successful call).
+    pub(crate) fn factor(&mut self) -> bool {
+        let mut ok = self.single.iter().all(|&(_, m)| m > 0.0);
         for block in &mut self.blocks {
-            let n = block.rates.len();
             let mut m = match block.factor.take() {
                 Some(chol) => chol.unpack(),
                 None => std::mem::replace(&mut block.spare, DMatrix::zeros(0, 0)),
             };
-            if m.nrows() != n {
-                m = DMatrix::zeros(n, n);
+            if m.shape() != block.matrix.shape() {
+                // A failed factorisation consumed the storage.
+                m = block.matrix.clone();
             }
-            for (i, &r) in block.rates.iter().enumerate() {
-                for (j, &c) in block.rates.iter().enumerate() {
-                    m[(i, j)] = mass[(r, c)];
-                }
-            }
+            m.copy_from(&block.matrix);
             block.factor = Cholesky::new(m);
             ok &= block.factor.is_some();
         }
@@ -166,8 +225,20 @@ mod tests {
         let s = structure();
         let f = BlockCholesky::new(6, s.iter().map(Vec::as_slice));
         assert_eq!(f.single.iter().map(|s| s.0).collect::<Vec<_>>(), vec![3]);
-        let blocks: Vec<&[usize]> = f.blocks.iter().map(|b| b.rates.as_slice()).collect();
+        let blocks: Vec<&[usize]> = f.blocks().collect();
         assert_eq!(blocks, vec![&[0, 1, 2][..], &[4, 5][..]]);
+    }
+
+    /// Assembles the dense `m` into the blocks of `f` (its zero blocks skipped).
+    fn assemble(f: &mut BlockCholesky, m: &DMatrix<f64>) {
+        f.clear();
+        for k in 0..m.nrows() {
+            for l in 0..m.ncols() {
+                if m[(k, l)] != 0.0 {
+                    f.add(k, l, m[(k, l)]);
+                }
+            }
+        }
     }
 
     #[test]
@@ -179,7 +250,8 @@ mod tests {
         let dense = Cholesky::new(m.clone()).unwrap().solve(&b);
         for _ in 0..2 {
             // Twice: refactorising reuses the storage.
-            assert!(f.factor(&m));
+            assemble(&mut f, &m);
+            assert!(f.factor());
             let mut x = b.clone();
             f.solve(x.as_mut_slice());
             assert_relative_eq!(x, dense, epsilon = 1e-14);
@@ -200,8 +272,41 @@ mod tests {
         let mut m = mass();
         m[(5, 5)] = -1.0;
         let mut f = BlockCholesky::new(6, s.iter().map(Vec::as_slice));
-        assert!(!f.factor(&m));
+        assemble(&mut f, &m);
+        assert!(!f.factor());
         m[(5, 5)] = 9.0;
-        assert!(f.factor(&m));
+        assemble(&mut f, &m);
+        assert!(f.factor());
+    }
+
+    /// A prescribed rate moves its column times its acceleration to the right-hand side and
+    /// solves to that acceleration, as the dense elimination does.
+    #[test]
+    fn a_prescribed_rate_is_eliminated_as_in_the_dense_matrix() {
+        let s = structure();
+        let mut m = mass();
+        let mut f = BlockCholesky::new(6, s.iter().map(Vec::as_slice));
+        assemble(&mut f, &m);
+        let mut forces = vec![1.0, -2.0, 0.5, 3.0, -1.0, 2.0];
+        let mut dense_forces = forces.clone();
+        f.prescribe(1, 0.7, &mut forces);
+        f.prescribe(3, -0.2, &mut forces);
+        for (k, a) in [(1, 0.7), (3, -0.2)] {
+            for (i, f) in dense_forces.iter_mut().enumerate() {
+                *f -= m[(i, k)] * a;
+                m[(i, k)] = 0.0;
+                m[(k, i)] = 0.0;
+            }
+            m[(k, k)] = 1.0;
+            dense_forces[k] = a;
+        }
+        assert_eq!(forces, dense_forces);
+        assert!(f.factor());
+        f.solve(&mut forces);
+        let dense = Cholesky::new(m)
+            .unwrap()
+            .solve(&DVector::from_vec(dense_forces));
+        assert_relative_eq!(DVector::from_vec(forces.clone()), dense, epsilon = 1e-14);
+        assert_eq!((forces[1], forces[3]), (0.7, -0.2));
     }
 }

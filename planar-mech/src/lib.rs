@@ -47,6 +47,7 @@
 mod block_cholesky;
 mod body;
 mod elements;
+mod equations;
 mod error;
 pub mod linear;
 mod mat_v4;
@@ -54,6 +55,7 @@ mod model;
 mod run;
 mod signal;
 mod simulation;
+mod sparsity;
 mod system;
 mod tree;
 
@@ -69,9 +71,10 @@ pub use linear::{Linearisation, OperatingPoint};
 pub use model::{Model, ModelBuilder};
 pub use run::{Event, Run, Statistics};
 pub use signal::{Signal, SIGNAL_FREQUENCY, SIGNAL_MAGNITUDE};
+pub use sparsity::JacobianPattern;
 pub use simulation::{
-    operating_points, simulate, simulate_with, Control, Method, SimulationOptions, END_TIME,
-    RELATIVE_TOLERANCE, TIME_RESOLUTION,
+    operating_points, simulate, simulate_with, Control, LinearSolver, Method, SimulationOptions,
+    END_TIME, RELATIVE_TOLERANCE, SPARSE_STATES, TIME_RESOLUTION,
 };
 pub use system::Dynamics;
 pub use tree::{Anchor, BodyTable, FrameState, Kinematics};

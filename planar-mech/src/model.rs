@@ -66,11 +66,14 @@ impl ModelBuilder {
         let tree = Tree::new(&self.bodies)?;
         let mut elements = self.elements;
         let mut names = std::collections::HashSet::new();
+        let mut element_bodies = Vec::with_capacity(elements.len());
         for e in elements.iter_mut() {
             if !names.insert(e.name().to_string()) || tree.table.resolve("", e.name()).is_ok() {
                 return Err(ModelError::DuplicateBody(e.name().to_string()));
             }
+            tree.table.take_resolved();
             e.bind(&tree.table)?;
+            element_bodies.push(tree.table.take_resolved());
         }
         let reference = {
             let mut kin = tree.kinematics();
@@ -103,6 +106,7 @@ impl ModelBuilder {
         Ok(Model {
             tree,
             elements,
+            element_bodies,
             gravity: Vector2::new(self.gravity[0], self.gravity[1]),
             initial_q,
             initial_u,
@@ -115,6 +119,8 @@ impl ModelBuilder {
 pub struct Model {
     pub(crate) tree: Tree,
     pub(crate) elements: Vec<Box<dyn ForceElement>>,
+    /// The bodies each element resolved in its `bind`: those it reads and loads.
+    pub(crate) element_bodies: Vec<Vec<usize>>,
     pub(crate) gravity: Vector2<f64>,
     pub(crate) initial_q: Vec<f64>,
     pub(crate) initial_u: Vec<f64>,

@@ -4,22 +4,21 @@
 
 use std::cell::RefCell;
 
+use diffsol::matrix::MatrixRef;
 use diffsol::{
-    NalgebraLU, NalgebraMat, NalgebraVec, OdeBuilder, OdeEquations, OdeEquationsImplicit,
-    OdeSolverMethod, OdeSolverProblem, OdeSolverStopReason, Vector,
+    DefaultDenseMatrix, FaerSparseLU, FaerSparseMat, Matrix, NalgebraLU, NalgebraMat, OdeBuilder,
+    OdeEquations, OdeSolverMethod, OdeSolverStopReason, Vector, VectorRef,
 };
 use gear_core::Bound;
 use serde::{Deserialize, Serialize};
 
 use crate::body::Motion;
+use crate::equations::{Equations, HostVector};
 use crate::error::{SimulationError, SolverContext};
 use crate::linear::OperatingPoint;
 use crate::model::Model;
 use crate::run::{Event, Run, Statistics};
 use crate::system::Dynamics;
-
-type Matrix = NalgebraMat<f64>;
-type State = NalgebraVec<f64>;
 
 /// The stiff integration method.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
@@ -56,6 +55,33 @@ pub struct SimulationOptions {
     pub chatter_events: usize,
     /// ... within this window (s) stops the run with [`SimulationError::Chattering`].
     pub chatter_window: f64,
+    /// The Newton matrix's linear solver (default: by the size of the model).
+    #[serde(skip_serializing_if = "LinearSolver::is_automatic")]
+    pub linear_solver: LinearSolver,
+}
+
+/// How the Newton matrix I − h γ ∂f/∂x is stored and factorised. Both take the Jacobian on
+/// its structural pattern by compressed central differences (one pair of right-hand sides
+/// per colour of columns, `Dynamics::compressed_jacobian`) and give the same steps.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum LinearSolver {
+    /// Sparse from [`SPARSE_STATES`] states on for a model in which no element can lock;
+    /// dense otherwise.
+    #[default]
+    Automatic,
+    /// A dense LU (nalgebra); the Jacobian's pattern follows the locks.
+    Dense,
+    /// A sparse LU (faer) on the Jacobian's pattern of the modes at the start: a lock that
+    /// closes later and couples blocks beyond it loses those entries of the Newton matrix
+    /// (Newton converges slower; docs/decisions.md §25).
+    Sparse,
+}
+
+impl LinearSolver {
+    fn is_automatic(&self) -> bool {
+        *self == Self::Automatic
+    }
 }
 
 impl Default for SimulationOptions {
@@ -70,6 +96,7 @@ impl Default for SimulationOptions {
             initial_step: 1e-6,
             chatter_events: 1000,
             chatter_window: 1e-3,
+            linear_solver: LinearSolver::Automatic,
         }
     }
 }
@@ -254,10 +281,7 @@ fn run_from(
 ) -> Result<(Run, Vec<OperatingPoint>), SimulationError> {
     options.validate()?;
     let system = RefCell::new(system);
-    let (n, roots) = {
-        let s = system.borrow();
-        (s.state_count(), s.guard_count())
-    };
+    let n = system.borrow().state_count();
     // Consistent initial modes (a mesh at rest may be stuck, or slide at once): logged as
     // events at the start with a row before and after, as Dymola does.
     let mut recorder = Recorder::new(&system.borrow());
@@ -286,16 +310,6 @@ fn run_from(
             modes: system.borrow().modes(),
         }),
     };
-    let builder = OdeBuilder::<Matrix>::new()
-        .t0(t0)
-        .rtol(options.rtol)
-        .atol([options.atol])
-        .h0(options.initial_step)
-        .rhs_implicit(
-            |x, _p, t, dx| system.borrow_mut().derivative(t, x, dx),
-            |x, _p, t, v, jv| system.borrow_mut().jacobian_vector(t, x, v, jv),
-        )
-        .init(|_p, _t, y| y.copy_from_slice(&x0), n);
     let driver = Driver {
         recorder,
         monitor,
@@ -304,47 +318,81 @@ fn run_from(
         final_points,
         start: t0,
     };
-    // A model without guards gets no root function: diffsol would evaluate it every step.
-    let run = if roots > 0 {
-        let guards = |x: &[f64], _p: &[f64], t, g: &mut [f64]| system.borrow_mut().guards(t, x, g);
-        let problem = builder.root(guards, roots).build().map_err(solver_error)?;
-        integrate(problem, &system, options, driver, &solver_error)
+    let sparse = match options.linear_solver {
+        LinearSolver::Automatic => {
+            let s = system.borrow();
+            n >= SPARSE_STATES && s.model().elements().iter().all(|e| !e.can_lock())
+        }
+        LinearSolver::Dense => false,
+        LinearSolver::Sparse => true,
+    };
+    let run = if sparse {
+        integrate::<FaerSparseMat<f64>, FaerSparseLU<f64>>(
+            &system,
+            (t0, x0),
+            options,
+            driver,
+            &solver_error,
+        )
     } else {
-        let problem = builder.build().map_err(solver_error)?;
-        integrate(problem, &system, options, driver, &solver_error)
+        integrate::<NalgebraMat<f64>, NalgebraLU<f64>>(
+            &system,
+            (t0, x0),
+            options,
+            driver,
+            &solver_error,
+        )
     }?;
     Ok((run, points))
 }
 
-/// Integrates `problem` with the method of `options` under the event loop [`drive`].
-fn integrate<Eqn>(
-    mut problem: OdeSolverProblem<Eqn>,
+/// Models with at least this many states and no element that can lock get the sparse LU
+/// ([`LinearSolver::Automatic`]). The dense LU is as fast up to ≈ 40 states (the crossover
+/// measured by `cargo bench -p geardyn-examples --bench scaling -- --crossover`); 64 keeps
+/// the paper's car (60 states) on the dense LU its reference results were made with
+/// (docs/decisions.md §25).
+pub const SPARSE_STATES: usize = 64;
+
+/// Integrates `system` from `start` = (t0, x0) with matrix type `M` and linear solver `LS`
+/// by the method of `options`, under the event loop [`drive`].
+fn integrate<M, LS>(
     system: &RefCell<Dynamics>,
+    (t0, x0): (f64, Vec<f64>),
     options: &SimulationOptions,
     driver: Driver,
     solver_error: &dyn Fn(diffsol::error::DiffsolError) -> SimulationError,
 ) -> Result<Run, SimulationError>
 where
-    Eqn: OdeEquationsImplicit<T = f64, V = State, M = Matrix, C = diffsol::NalgebraContext>,
+    M: Matrix<T = f64>,
+    M::V: HostVector + DefaultDenseMatrix<T = f64, C = M::C>,
+    for<'b> &'b M::V: VectorRef<M::V>,
+    for<'b> &'b M: MatrixRef<M>,
+    LS: diffsol::LinearSolver<M>,
 {
+    let equations = Equations::<M>::new(system, x0).map_err(|e| solver_error(e.into()))?;
+    let mut problem = OdeBuilder::<M>::new()
+        .t0(t0)
+        .rtol(options.rtol)
+        .atol([options.atol])
+        .h0(options.initial_step)
+        .build_from_eqn(equations)
+        .map_err(solver_error)?;
     problem.ode_options.max_number_timesteps = options.max_steps;
     match options.method {
         Method::Bdf => drive(
-            problem.bdf::<NalgebraLU<f64>>().map_err(solver_error)?,
+            problem.bdf::<LS>().map_err(solver_error)?,
             system,
             options,
             driver,
         ),
         Method::TrBdf2 => drive(
-            problem.tr_bdf2::<NalgebraLU<f64>>().map_err(solver_error)?,
+            problem.tr_bdf2::<LS>().map_err(solver_error)?,
             system,
             options,
             driver,
         ),
         Method::Esdirk34 => drive(
-            problem
-                .esdirk34::<NalgebraLU<f64>>()
-                .map_err(solver_error)?,
+            problem.esdirk34::<LS>().map_err(solver_error)?,
             system,
             options,
             driver,
@@ -407,7 +455,8 @@ fn drive<'a, Eqn, S>(
     driver: Driver,
 ) -> Result<Run, SimulationError>
 where
-    Eqn: OdeEquations<T = f64, V = State> + 'a,
+    Eqn: OdeEquations<T = f64> + 'a,
+    Eqn::V: HostVector,
     S: OdeSolverMethod<'a, Eqn>,
 {
     let end = options.end_time;
@@ -473,7 +522,8 @@ fn step_to_stop<'a, Eqn, S>(
     monitor: &mut dyn FnMut(f64) -> Control,
 ) -> Result<f64, SimulationError>
 where
-    Eqn: OdeEquations<T = f64, V = State> + 'a,
+    Eqn: OdeEquations<T = f64> + 'a,
+    Eqn::V: HostVector,
     S: OdeSolverMethod<'a, Eqn>,
 {
     loop {
@@ -574,7 +624,8 @@ impl Grid {
         inclusive: bool,
     ) -> Result<(), SimulationError>
     where
-        Eqn: OdeEquations<T = f64, V = State> + 'a,
+        Eqn: OdeEquations<T = f64> + 'a,
+        Eqn::V: HostVector,
         S: OdeSolverMethod<'a, Eqn>,
     {
         while self.next <= self.count {
@@ -585,7 +636,7 @@ impl Grid {
             let y = solver
                 .interpolate(t)
                 .map_err(|e| failure(system, &recorder.run.events, limit, e.to_string()))?;
-            recorder.sample(system, t, y.batch_as_slice(0));
+            recorder.sample(system, t, y.values());
             self.next += 1;
         }
         Ok(())
@@ -595,16 +646,19 @@ impl Grid {
 /// Writes the state back with a consistent derivative for the new mode, so the solver restarts.
 fn restart<'a, Eqn, S>(solver: &mut S, system: &RefCell<Dynamics>, t: f64, y: &[f64])
 where
-    Eqn: OdeEquations<T = f64, V = State> + 'a,
+    Eqn: OdeEquations<T = f64> + 'a,
+    Eqn::V: HostVector,
     S: OdeSolverMethod<'a, Eqn>,
 {
     let mut dy = vec![0.0; y.len()];
     system.borrow_mut().derivative(t, y, &mut dy);
     let state = solver.state_mut();
-    state.y.copy_from(&State::from_slice(y, *state.y.context()));
+    state
+        .y
+        .copy_from(&Eqn::V::from_slice(y, state.y.context().clone()));
     state
         .dy
-        .copy_from(&State::from_slice(&dy, *state.dy.context()));
+        .copy_from(&Eqn::V::from_slice(&dy, state.dy.context().clone()));
 }
 
 /// Samples channels into a [`Run`] and keeps the event log.

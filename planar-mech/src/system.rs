@@ -73,12 +73,15 @@ pub struct Dynamics {
     loads: Loads,
     q: Vec<f64>,
     u: Vec<f64>,
-    mass: DMatrix<f64>,
+    /// The mass matrix, assembled and factorised by the tree's blocks.
     mass_factor: BlockCholesky,
     accel: DVector<f64>,
     jvp_shifted: Vec<f64>,
     jvp_forward: Vec<f64>,
     jvp_backward: Vec<f64>,
+    /// Seed and product of a compressed Jacobian's colour (`crate::sparsity`).
+    pub(crate) jacobian_seed: Vec<f64>,
+    pub(crate) jacobian_product: Vec<f64>,
     prescribed_accel: Vec<f64>,
     lock_rows: DMatrix<f64>,
     lock_bias: Vec<f64>,
@@ -135,17 +138,28 @@ impl Dynamics {
             loads: Loads::new(model.tree.bodies.len()),
             q: vec![0.0; n],
             u: vec![0.0; n],
-            mass: DMatrix::zeros(n, n),
             mass_factor: BlockCholesky::new(n, model.tree.bodies.iter().map(|b| &b.dofs[..])),
             accel: DVector::zeros(n),
             jvp_shifted: vec![0.0; total],
             jvp_forward: vec![0.0; total],
             jvp_backward: vec![0.0; total],
+            jacobian_seed: vec![0.0; total],
+            jacobian_product: vec![0.0; total],
             failure: None,
             non_finite: None,
             counters: Counters::default(),
             model,
         }
+    }
+
+    /// The first state of each element's auxiliary states.
+    pub(crate) fn state_offsets(&self) -> &[usize] {
+        &self.state_offsets
+    }
+
+    /// The mass matrix's block structure.
+    pub(crate) fn mass_blocks(&self) -> &BlockCholesky {
+        &self.mass_factor
     }
 
     /// Number of states: coordinates q, rates u, then the elements' auxiliary states.
@@ -254,8 +268,11 @@ impl Dynamics {
         let n = self.model.tree.dof_count;
         self.update_kinematics(t, x);
         self.apply_elements(t, x);
-        self.mass.fill(0.0);
-        self.model.tree.add_mass_matrix(&self.kin, &mut self.mass);
+        self.mass_factor.clear();
+        let mass = &mut self.mass_factor;
+        self.model
+            .tree
+            .mass_entries(&self.kin, |k, l, v| mass.add(k, l, v));
         let forces = self.accel.as_mut_slice();
         forces.fill(0.0);
         self.model
@@ -269,17 +286,11 @@ impl Dynamics {
                 Motion::Acceleration { signal } => signal.value(t),
             };
             self.prescribed_accel[k] = a;
-            for (i, f) in forces.iter_mut().enumerate() {
-                *f -= self.mass[(i, k)] * a;
-                self.mass[(i, k)] = 0.0;
-                self.mass[(k, i)] = 0.0;
-            }
-            self.mass[(k, k)] = 1.0;
-            forces[k] = a;
+            self.mass_factor.prescribe(k, a, forces);
         }
         self.gather_locks();
         self.lock_moments.fill(0.0);
-        if !self.mass_factor.factor(&self.mass) {
+        if !self.mass_factor.factor() {
             // Not positive definite (cannot happen for a validated tree): poison the step.
             self.accel.fill(f64::NAN);
             return;

@@ -2,6 +2,7 @@
 //! (frame states, point Jacobians and velocity-product accelerations) evaluated once per RHS.
 
 use std::collections::HashMap;
+use std::sync::Mutex;
 
 use nalgebra::{DMatrix, Matrix2, Vector2, Vector3};
 
@@ -33,10 +34,22 @@ pub(crate) struct TreeBody {
     pub dofs: Vec<usize>,
 }
 
-/// Looks up bodies by name while elements bind to them.
-#[derive(Debug, Clone, Default)]
+/// Looks up bodies by name while elements bind to them. It notes every body it resolves: the
+/// bodies an element resolves in its `bind` are the ones it couples (the structure of the
+/// Jacobian, `crate::sparsity`).
+#[derive(Debug, Default)]
 pub struct BodyTable {
     index: HashMap<String, usize>,
+    resolved: Mutex<Vec<usize>>,
+}
+
+impl Clone for BodyTable {
+    fn clone(&self) -> Self {
+        Self {
+            index: self.index.clone(),
+            resolved: Mutex::new(vec![]),
+        }
+    }
 }
 
 impl BodyTable {
@@ -57,13 +70,29 @@ impl BodyTable {
         if name == HOUSING {
             return Ok(Anchor::Housing);
         }
-        self.index
+        let &i = self
+            .index
             .get(name)
-            .map(|&i| Anchor::Body(i))
             .ok_or_else(|| ModelError::UnknownBody {
                 owner: owner.to_string(),
                 name: name.to_string(),
-            })
+            })?;
+        if let Ok(mut resolved) = self.resolved.lock() {
+            resolved.push(i);
+        }
+        Ok(Anchor::Body(i))
+    }
+
+    /// The bodies resolved since the last call, ascending, without repeats.
+    pub(crate) fn take_resolved(&self) -> Vec<usize> {
+        let mut bodies = self
+            .resolved
+            .lock()
+            .map(|mut r| std::mem::take(&mut *r))
+            .unwrap_or_default();
+        bodies.sort_unstable();
+        bodies.dedup();
+        bodies
     }
 }
 
@@ -122,117 +151,19 @@ impl Tree {
             if s.name == HOUSING || by_name.insert(&s.name, i).is_some() {
                 return Err(ModelError::DuplicateBody(s.name.clone()));
             }
-            for (field, v) in [("mass", s.mass), ("inertia", s.inertia)] {
-                if !(v.is_finite() && v >= 0.0) {
-                    return Err(ModelError::invalid(
-                        format!("{}.{field}", s.name),
-                        v,
-                        "finite and >= 0",
-                    ));
-                }
-            }
-            let o = s.joint.offset();
-            finite(format!("{}.joint.offset[0]", s.name), o.x)?;
-            finite(format!("{}.joint.offset[1]", s.name), o.y)?;
-            match &s.joint {
-                Joint::Prismatic { axis, .. } => {
-                    let n = Vector2::new(axis[0], axis[1]).norm();
-                    if !(n.is_finite() && n > 0.0) {
-                        return Err(ModelError::invalid(
-                            format!("{}.joint.axis", s.name),
-                            n,
-                            "a finite non-zero vector",
-                        ));
-                    }
-                }
-                Joint::Rigid { angle, .. } => {
-                    finite(format!("{}.joint.angle", s.name), *angle)?;
-                }
-                _ => {}
-            }
-            let dofs = s.joint.dofs();
-            for (field, v) in [
-                ("initial_position", &s.initial_position),
-                ("initial_speed", &s.initial_speed),
-            ] {
-                if v.len() > dofs {
-                    return Err(ModelError::invalid(
-                        format!("{}.{field}", s.name),
-                        v.len() as f64,
-                        "at most one value per joint coordinate",
-                    ));
-                }
-                for (k, x) in v.iter().enumerate() {
-                    finite(format!("{}.{field}[{k}]", s.name), *x)?;
-                }
-            }
-            if s.motion.len() > dofs {
-                return Err(ModelError::invalid(
-                    format!("{}.motion", s.name),
-                    s.motion.len() as f64,
-                    "at most one motion per joint coordinate",
-                ));
-            }
-            for (k, m) in s.motion.iter().enumerate() {
-                match m {
-                    Motion::Free => {}
-                    Motion::Position { signal }
-                    | Motion::Speed { signal }
-                    | Motion::Acceleration { signal } => {
-                        signal.validate(&format!("{}.motion[{k}].signal", s.name))?
-                    }
-                }
-            }
+            validate_spec(s)?;
         }
-        let mut parent_of = Vec::with_capacity(specs.len());
-        for s in specs {
-            parent_of.push(if s.parent == HOUSING {
-                None
-            } else {
-                Some(
-                    *by_name
-                        .get(s.parent.as_str())
-                        .ok_or_else(|| ModelError::UnknownBody {
-                            owner: format!("{}.joint", s.name),
-                            name: s.parent.clone(),
-                        })?,
-                )
-            });
-        }
-        // Depth-first ordering; a body visited twice on the current path closes a cycle.
-        let mut order = Vec::with_capacity(specs.len());
-        let mut state = vec![0u8; specs.len()]; // 0 new, 1 on path, 2 done
-        for start in 0..specs.len() {
-            let mut path = vec![];
-            let mut i = start;
-            loop {
-                match state[i] {
-                    2 => break,
-                    1 => {
-                        let pos = path.iter().position(|&p| p == i).unwrap_or(0);
-                        return Err(ModelError::Cycle(
-                            path[pos..]
-                                .iter()
-                                .map(|&p: &usize| specs[p].name.clone())
-                                .collect(),
-                        ));
-                    }
-                    _ => {}
-                }
-                state[i] = 1;
-                path.push(i);
-                match parent_of[i] {
-                    Some(p) => i = p,
-                    None => break,
-                }
-            }
-            for &p in path.iter().rev() {
-                if state[p] != 2 {
-                    state[p] = 2;
-                    order.push(p);
-                }
-            }
-        }
+        let parent_of = specs
+            .iter()
+            .map(|s| parent_index(s, &by_name))
+            .collect::<Result<Vec<_>, _>>()?;
+        let order = topological_order(specs, &parent_of)?;
+        Ok(Self::assemble(specs, &order, &parent_of))
+    }
+
+    /// The tree of the validated `specs` taken in `order` (parents first), `parent_of` giving
+    /// each spec's parent spec.
+    fn assemble(specs: &[BodySpec], order: &[usize], parent_of: &[Option<usize>]) -> Self {
         let mut new_index = vec![0; specs.len()];
         for (new, &old) in order.iter().enumerate() {
             new_index[old] = new;
@@ -240,7 +171,7 @@ impl Tree {
         let mut bodies: Vec<TreeBody> = Vec::with_capacity(specs.len());
         let (mut q0, mut u0, mut motions) = (vec![], vec![], vec![]);
         let mut table = BodyTable::default();
-        for &old in &order {
+        for &old in order {
             let s = &specs[old];
             let parent = parent_of[old].map(|p| new_index[p]);
             let first_dof = q0.len();
@@ -273,14 +204,14 @@ impl Tree {
                 dofs,
             });
         }
-        Ok(Self {
+        Self {
             dof_count: q0.len(),
             bodies,
             initial_position: q0,
             initial_speed: u0,
             motions,
             table,
-        })
+        }
     }
 
     /// Fresh kinematics storage for this tree.
@@ -373,6 +304,129 @@ impl Tree {
     }
 }
 
+/// Checks one body's numbers: mass and inertia, joint offset, axis and angle, initial
+/// values and motions (at most one per joint coordinate, finite, valid signals).
+fn validate_spec(s: &BodySpec) -> Result<(), ModelError> {
+    for (field, v) in [("mass", s.mass), ("inertia", s.inertia)] {
+        if !(v.is_finite() && v >= 0.0) {
+            return Err(ModelError::invalid(
+                format!("{}.{field}", s.name),
+                v,
+                "finite and >= 0",
+            ));
+        }
+    }
+    let o = s.joint.offset();
+    finite(format!("{}.joint.offset[0]", s.name), o.x)?;
+    finite(format!("{}.joint.offset[1]", s.name), o.y)?;
+    match &s.joint {
+        Joint::Prismatic { axis, .. } => {
+            let n = Vector2::new(axis[0], axis[1]).norm();
+            if !(n.is_finite() && n > 0.0) {
+                return Err(ModelError::invalid(
+                    format!("{}.joint.axis", s.name),
+                    n,
+                    "a finite non-zero vector",
+                ));
+            }
+        }
+        Joint::Rigid { angle, .. } => {
+            finite(format!("{}.joint.angle", s.name), *angle)?;
+        }
+        _ => {}
+    }
+    let dofs = s.joint.dofs();
+    for (field, v) in [
+        ("initial_position", &s.initial_position),
+        ("initial_speed", &s.initial_speed),
+    ] {
+        if v.len() > dofs {
+            return Err(ModelError::invalid(
+                format!("{}.{field}", s.name),
+                v.len() as f64,
+                "at most one value per joint coordinate",
+            ));
+        }
+        for (k, x) in v.iter().enumerate() {
+            finite(format!("{}.{field}[{k}]", s.name), *x)?;
+        }
+    }
+    if s.motion.len() > dofs {
+        return Err(ModelError::invalid(
+            format!("{}.motion", s.name),
+            s.motion.len() as f64,
+            "at most one motion per joint coordinate",
+        ));
+    }
+    for (k, m) in s.motion.iter().enumerate() {
+        match m {
+            Motion::Free => {}
+            Motion::Position { signal }
+            | Motion::Speed { signal }
+            | Motion::Acceleration { signal } => {
+                signal.validate(&format!("{}.motion[{k}].signal", s.name))?
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The spec index of the parent of `s` (`None`: the housing), or an error naming its joint.
+fn parent_index(s: &BodySpec, by_name: &HashMap<&str, usize>) -> Result<Option<usize>, ModelError> {
+    if s.parent == HOUSING {
+        return Ok(None);
+    }
+    by_name
+        .get(s.parent.as_str())
+        .map(|&p| Some(p))
+        .ok_or_else(|| ModelError::UnknownBody {
+            owner: format!("{}.joint", s.name),
+            name: s.parent.clone(),
+        })
+}
+
+/// The specs in depth-first order, parents before children; a body visited twice on the
+/// current path closes a cycle, reported with the bodies on it.
+fn topological_order(
+    specs: &[BodySpec],
+    parent_of: &[Option<usize>],
+) -> Result<Vec<usize>, ModelError> {
+    let mut order = Vec::with_capacity(specs.len());
+    let mut state = vec![0u8; specs.len()]; // 0 new, 1 on path, 2 done
+    for start in 0..specs.len() {
+        let mut path = vec![];
+        let mut i = start;
+        loop {
+            match state[i] {
+                2 => break,
+                1 => {
+                    let pos = path.iter().position(|&p| p == i).unwrap_or(0);
+                    return Err(ModelError::Cycle(
+                        path[pos..]
+                            .iter()
+                            .map(|&p: &usize| specs[p].name.clone())
+                            .collect(),
+                    ));
+                }
+                _ => {}
+            }
+            state[i] = 1;
+            path.push(i);
+            match parent_of[i] {
+                Some(p) => i = p,
+                None => break,
+            }
+        }
+        for &p in path.iter().rev() {
+            if state[p] != 2 {
+                state[p] = 2;
+                order.push(p);
+            }
+        }
+    }
+    Ok(order)
+}
+
 /// Frame states, point Jacobians ∂(x, y, φ)/∂u (3 rows per body) and the accelerations at
 /// u̇ = 0 (velocity-product terms) of every body.
 #[derive(Debug, Clone)]
@@ -396,16 +450,20 @@ impl Kinematics {
 }
 
 impl Tree {
-    /// Adds the mass matrix M = Σ Jᵀ diag(m, m, J) J of all bodies to `mass` (no allocation).
-    pub fn add_mass_matrix(&self, kin: &Kinematics, mass: &mut DMatrix<f64>) {
+    /// The mass matrix M = Σ Jᵀ diag(m, m, J) J of all bodies as additions `add(k, l, value)`
+    /// to its entries, only those of rates k, l on one body's path (no allocation).
+    pub(crate) fn mass_entries(&self, kin: &Kinematics, mut add: impl FnMut(usize, usize, f64)) {
         let j = &kin.jacobian;
         for (i, b) in self.bodies.iter().enumerate() {
             let r = 3 * i;
             for &k in &b.dofs {
                 for &l in &b.dofs {
-                    mass[(k, l)] += b.mass
-                        * (j[(r, k)] * j[(r, l)] + j[(r + 1, k)] * j[(r + 1, l)])
-                        + b.inertia * j[(r + 2, k)] * j[(r + 2, l)];
+                    add(
+                        k,
+                        l,
+                        b.mass * (j[(r, k)] * j[(r, l)] + j[(r + 1, k)] * j[(r + 1, l)])
+                            + b.inertia * j[(r + 2, k)] * j[(r + 2, l)],
+                    );
                 }
             }
         }
@@ -461,7 +519,7 @@ impl Tree {
     pub fn check_inertia(&self, kin: &Kinematics) -> Result<(), ModelError> {
         let n = self.dof_count;
         let mut m = DMatrix::zeros(n, n);
-        self.add_mass_matrix(kin, &mut m);
+        self.mass_entries(kin, |k, l, v| m[(k, l)] += v);
         for (k, motion) in self.motions.iter().enumerate() {
             if !matches!(motion, Motion::Free) {
                 m.row_mut(k).fill(0.0);

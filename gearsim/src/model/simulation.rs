@@ -75,6 +75,7 @@ impl SimulationSpec {
             initial_step: self.initial_step.unwrap_or(d.initial_step),
             chatter_events: self.chatter_events.unwrap_or(d.chatter_events),
             chatter_window: self.chatter_window.unwrap_or(d.chatter_window),
+            linear_solver: d.linear_solver,
         }
     }
 }

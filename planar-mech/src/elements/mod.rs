@@ -177,7 +177,9 @@ pub trait ForceElement: DynClone + Debug + Send + Sync {
     /// The element's unique name (prefix of its channels).
     fn name(&self) -> &str;
 
-    /// Resolves the body names the element refers to.
+    /// Resolves the body names the element refers to. The bodies resolved here are the only
+    /// ones the element may read (frames, accelerations) and load: the Jacobian's sparsity
+    /// pattern is built from them ([`crate::JacobianPattern`]).
     fn bind(&mut self, bodies: &BodyTable) -> Result<(), ModelError>;
 
     /// Called once before the run: `reference` is the configuration with every joint

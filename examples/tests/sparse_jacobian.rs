@@ -1,0 +1,117 @@
+//! The Jacobian on its structural pattern by compressed central differences (one pair of
+//! right-hand sides per colour) equals the column-by-column central difference — the test
+//! oracle — to 1e-8 relative on the paper's car, on the generated bench models and on the
+//! epicyclic set; every entry outside the pattern is exactly zero; and a run with the sparse
+//! LU takes the steps of the dense one.
+
+use examples::model_files;
+use examples::models::scaling;
+use planar_mech::{operating_points, simulate, Dynamics, LinearSolver, Model, SimulationOptions};
+
+/// The dense Jacobian column by column: one central difference per unit vector.
+fn dense_jacobian(dynamics: &mut Dynamics, t: f64, x: &[f64]) -> Vec<Vec<f64>> {
+    let n = x.len();
+    let mut columns = vec![vec![0.0; n]; n];
+    let mut unit = vec![0.0; n];
+    for (j, column) in columns.iter_mut().enumerate() {
+        unit[j] = 1.0;
+        dynamics.jacobian_vector(t, x, &unit, column);
+        unit[j] = 0.0;
+    }
+    columns
+}
+
+/// Runs `model` for `time` s, then compares the compressed Jacobian with the dense one at
+/// the state reached; returns (states, colours).
+fn assert_compressed_equals_dense(model: Model, time: f64) -> (usize, usize) {
+    let options = SimulationOptions::new(time, time / 10.0);
+    let (_, points) = operating_points(model, &options, &[time]).unwrap();
+    let point = &points[0];
+    let (t, x) = (point.time(), point.state().to_vec());
+    let mut dynamics = point.dynamics().clone();
+    let pattern = dynamics.jacobian_pattern();
+    let mut values = vec![0.0; pattern.entries().len()];
+    dynamics.compressed_jacobian(t, &x, &pattern, &mut values);
+    let dense = dense_jacobian(&mut dynamics, t, &x);
+    for (&(row, column), &value) in pattern.entries().iter().zip(&values) {
+        let d = dense[column][row];
+        let scale = d.abs().max(value.abs());
+        assert!(
+            (value - d).abs() <= 1e-8 * scale,
+            "entry ({row}, {column}): compressed {value}, dense {d}"
+        );
+    }
+    for (column, entries) in dense.iter().enumerate() {
+        for (row, &d) in entries.iter().enumerate() {
+            assert!(
+                d == 0.0 || pattern.contains(row, column),
+                "entry ({row}, {column}) = {d} lies outside the pattern"
+            );
+        }
+    }
+    (x.len(), pattern.colour_count())
+}
+
+/// The paper's car of Fig. 11 (*Fixed eta*, nominal driveshafts), 0.5 s into the maneuver.
+#[test]
+fn the_cars_compressed_jacobian_is_the_dense_one() {
+    let model = model_files::model("figures/nominal_driveshafts/fixed_eta.json").unwrap();
+    let (states, colours) = assert_compressed_equals_dense(model, 0.5);
+    assert!(
+        colours < states / 2,
+        "{colours} colours for {states} states"
+    );
+}
+
+/// The car with *DIN 3990 with backlash* under the state machine (the Ravigneaux gear set
+/// can lock): the locks couple its members' blocks, and the pattern holds that too.
+#[test]
+fn the_state_machine_cars_compressed_jacobian_is_the_dense_one() {
+    let (_, din) = vehicle::tvd::table1()
+        .unwrap()
+        .into_iter()
+        .find(|(stem, _)| *stem == "din3990_backlash")
+        .unwrap();
+    let run = vehicle::tvd::TvdCarRun {
+        initial_speed: 5.0,
+        ..vehicle::tvd::TvdCarRun::paper_maneuver(din)
+    };
+    let drive = vehicle::tvd::TvdParameters::shipped().unwrap();
+    assert_compressed_equals_dense(run.model(&drive).unwrap().0, 0.05);
+}
+
+/// A chain's Jacobian is banded: the colours do not grow with its length.
+#[test]
+fn chains_and_stages_have_a_bounded_number_of_colours() {
+    let (_, short) = assert_compressed_equals_dense(scaling::chain(10, 0.0).unwrap(), 0.01);
+    let (_, long) = assert_compressed_equals_dense(scaling::chain(40, 0.0).unwrap(), 0.01);
+    assert_eq!(short, long);
+    let (_, two) = assert_compressed_equals_dense(scaling::epicyclic_stages(2).unwrap(), 0.01);
+    let (_, five) = assert_compressed_equals_dense(scaling::epicyclic_stages(5).unwrap(), 0.01);
+    assert_eq!(two, five);
+    let epicyclic = model_files::model("epicyclic.json").unwrap();
+    assert_compressed_equals_dense(epicyclic, 0.01);
+}
+
+/// The sparse LU gives the dense LU's steps, and its states to 1e-7 of each channel's
+/// range (the LUs round differently; the tolerance is rtol = 1e-6).
+#[test]
+fn the_sparse_lu_takes_the_dense_lus_steps() {
+    let with = |linear_solver| SimulationOptions {
+        linear_solver,
+        ..SimulationOptions::new(0.2, 1e-3)
+    };
+    let dense = simulate(scaling::chain(20, 0.0).unwrap(), &with(LinearSolver::Dense)).unwrap();
+    let sparse = simulate(
+        scaling::chain(20, 0.0).unwrap(),
+        &with(LinearSolver::Sparse),
+    )
+    .unwrap();
+    assert_eq!(dense.statistics.steps, sparse.statistics.steps);
+    for (d, s) in dense.columns.iter().zip(&sparse.columns) {
+        let scale = d.iter().fold(1e-12f64, |m, v| m.max(v.abs()));
+        for (a, b) in d.iter().zip(s) {
+            assert!((a - b).abs() <= 1e-7 * scale, "{a} vs {b}");
+        }
+    }
+}
