@@ -71,11 +71,11 @@ pub use linear::{Linearisation, OperatingPoint};
 pub use model::{Model, ModelBuilder};
 pub use run::{Event, Run, Statistics};
 pub use signal::{Signal, SIGNAL_FREQUENCY, SIGNAL_MAGNITUDE};
-pub use sparsity::JacobianPattern;
 pub use simulation::{
     operating_points, simulate, simulate_with, Control, LinearSolver, Method, SimulationOptions,
     END_TIME, RELATIVE_TOLERANCE, SPARSE_STATES, TIME_RESOLUTION,
 };
+pub use sparsity::JacobianPattern;
 pub use system::Dynamics;
 pub use tree::{Anchor, BodyTable, FrameState, Kinematics};
 

@@ -181,8 +181,8 @@ fn row_dependencies(system: &Dynamics, mass: &BlockCholesky) -> Vec<Vec<usize>> 
         }
         deps.sort_unstable();
         deps.dedup();
-        for row in offsets[e]..offsets[e] + count {
-            rows[row] = deps.clone();
+        for row in &mut rows[offsets[e]..offsets[e] + count] {
+            *row = deps.clone();
         }
     }
     rows

@@ -57,7 +57,7 @@ fn mesh(
 /// before the drive's torque arrives, and it would stick), every wheel starting at its
 /// kinematic speed; `backlash` (m) on every mesh (0 for none).
 pub fn chain(meshes: usize, backlash: f64) -> Result<Model, Box<dyn std::error::Error>> {
-    let teeth = |i: usize| if i % 2 == 0 { 24 } else { 36 };
+    let teeth = |i: usize| if i.is_multiple_of(2) { 24 } else { 36 };
     let mut b = ModelBuilder::new();
     let (mut x, mut speed) = (0.0, DRIVE_SPEED);
     for i in 0..=meshes {
