@@ -1,8 +1,8 @@
 //! The Jacobian on its structural pattern by compressed central differences (one pair of
 //! right-hand sides per colour) equals the column-by-column central difference — the test
 //! oracle — to 1e-8 relative on the paper's car, on the generated bench models and on the
-//! epicyclic set; every entry outside the pattern is exactly zero; and a run with the sparse
-//! LU takes the steps of the dense one.
+//! epicyclic set, to the bit on the lossy-gear demos; every entry outside the pattern is
+//! exactly zero; and a run with the sparse LU takes the steps of the dense one.
 
 use examples::model_files;
 use examples::models::scaling;
@@ -78,6 +78,43 @@ fn the_state_machine_cars_compressed_jacobian_is_the_dense_one() {
     };
     let drive = vehicle::tvd::TvdParameters::shipped().unwrap();
     assert_compressed_equals_dense(run.model(&drive).unwrap().0, 0.05);
+}
+
+/// The lossy-gear demos (MSL LossyGearDemo1 and 3, four states, a mesh that sticks and rolls
+/// on; their own options): every 2.5 ms of their runs, stuck phases included, the compressed
+/// Jacobian is the column-by-column one to the bit — every column has a colour of its own, as
+/// all share the rates' rows — so they take the steps diffsol's column-by-column Jacobian gave.
+#[test]
+fn the_lossy_gear_demos_compressed_jacobian_is_the_dense_one_to_the_bit() {
+    for name in ["lossy_gear_demo1.json", "lossy_gear_demo3.json"] {
+        let file = model_files::load(name).unwrap();
+        let options = file.model.simulation.resolve();
+        let times: Vec<f64> = (0..=400)
+            .map(|k| options.end_time * f64::from(k) / 400.0)
+            .collect();
+        let (_, points) = operating_points(file.build().unwrap(), &options, &times).unwrap();
+        let mut stuck = 0;
+        for point in &points {
+            let (t, x) = (point.time(), point.state().to_vec());
+            let mut dynamics = point.dynamics().clone();
+            stuck += usize::from(dynamics.modes().iter().any(|(_, m)| *m == "stuck"));
+            let pattern = dynamics.jacobian_pattern();
+            assert_eq!(pattern.colour_count(), x.len(), "{name}");
+            let mut values = vec![0.0; pattern.entries().len()];
+            dynamics.compressed_jacobian(t, &x, &pattern, &mut values);
+            let dense = dense_jacobian(&mut dynamics, t, &x);
+            for (&(row, column), &value) in pattern.entries().iter().zip(&values) {
+                assert_eq!(
+                    value, dense[column][row],
+                    "{name} at {t}: ({row}, {column})"
+                );
+            }
+        }
+        assert!(
+            stuck > 0 && stuck < points.len(),
+            "{name}: {stuck} stuck points"
+        );
+    }
 }
 
 /// A chain's Jacobian is banded: the colours do not grow with its length.
