@@ -191,7 +191,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
 }
 
 /// `fmi2SetupExperiment`: the tolerance (if defined) replaces the model's rtol; the start
-/// time must be 0; the stop time is not used.
+/// time must be 0; the stop time (if defined) ends the experiment (see [`Instance::setup`]).
 ///
 /// # Safety
 /// As [`fmi2FreeInstance`].
@@ -201,12 +201,13 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     tolerance_defined: Boolean,
     tolerance: Real,
     start_time: Real,
-    _stop_time_defined: Boolean,
-    _stop_time: Real,
+    stop_time_defined: Boolean,
+    stop_time: Real,
 ) -> Status {
     let tolerance = (tolerance_defined == TRUE).then_some(tolerance);
+    let stop_time = (stop_time_defined == TRUE).then_some(stop_time);
     // SAFETY: forwarded contract.
-    unsafe { with(c, |i| i.setup(tolerance, start_time)) }
+    unsafe { with(c, |i| i.setup(tolerance, start_time, stop_time)) }
 }
 
 /// `fmi2EnterInitializationMode`.
@@ -424,7 +425,10 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: Component, state: *mut FmuState) -> 
             if state.is_null() {
                 return i.logger.error("fmi2GetFMUstate: NULL state pointer");
             }
-            let snapshot = i.snapshot();
+            let snapshot = match i.snapshot() {
+                Ok(snapshot) => snapshot,
+                Err(e) => return i.logger.error(&format!("fmi2GetFMUstate: {e}")),
+            };
             let slot = &mut *state;
             if slot.is_null() {
                 *slot = Box::into_raw(Box::new(snapshot)).cast::<c_void>();
@@ -448,8 +452,10 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: Component, state: FmuState) -> Statu
             if state.is_null() {
                 return i.logger.error("fmi2SetFMUstate: NULL state");
             }
-            i.restore(&*state.cast::<Snapshot>());
-            Status::Ok
+            match i.restore(&*state.cast::<Snapshot>()) {
+                Ok(()) => Status::Ok,
+                Err(e) => i.logger.error(&format!("fmi2SetFMUstate: {e}")),
+            }
         })
     }
 }

@@ -1,5 +1,6 @@
-//! One FMU instance: the model file, its variables, the parameter and input values and the
-//! system at the current communication point, in safe Rust (the C layer is
+//! One FMU instance: the model file, its variables, the parameter and input values, and the
+//! model — before the first step its initial point, from then on its co-simulation, whose
+//! integrator lives from one `fmi2DoStep` to the next — in safe Rust (the C layer is
 //! [`crate::exports`]).
 
 use std::path::Path;
@@ -7,7 +8,7 @@ use std::path::Path;
 use gearsim::fmu::{guid, with_parameters, Interface, VariableKind, MODEL_RESOURCE};
 use gearsim::model::LoadedModel;
 use gearsim::source::Format;
-use planar_mech::{OperatingPoint, SimulationOptions};
+use planar_mech::{CoSimulation, Model, OperatingPoint, SavedState, SimulationOptions, END_TIME};
 
 use crate::logger::Logger;
 use crate::types::Status;
@@ -25,13 +26,37 @@ pub enum Phase {
     Terminated,
 }
 
-/// What `fmi2GetFMUstate` saves: the system (state and every element's mode, inputs
-/// included) and every variable's value.
+/// The model built with the parameter values and its initial point (for the outputs at
+/// t = 0).
 #[derive(Debug, Clone)]
-pub struct Snapshot {
+struct Initial {
+    model: Model,
     point: OperatingPoint,
+}
+
+/// The model of an instance.
+#[derive(Debug)]
+enum Stage {
+    /// Before the first step.
+    Ready(Box<Initial>),
+    /// From the first step on.
+    Running(CoSimulation),
+}
+
+/// What `fmi2GetFMUstate` saves: every variable's value, the phase, and the initial point
+/// or the co-simulation's saved state (integrator, system with every element's mode,
+/// inputs).
+#[derive(Debug)]
+pub struct Snapshot {
     values: Vec<f64>,
     phase: Phase,
+    stage: SavedStage,
+}
+
+#[derive(Debug)]
+enum SavedStage {
+    Ready(Box<Initial>),
+    Running(SavedState),
 }
 
 /// An FMU instance.
@@ -42,7 +67,11 @@ pub struct Instance {
     text: String,
     interface: Interface,
     options: SimulationOptions,
-    current: Snapshot,
+    /// `fmi2SetupExperiment`'s stop time, if defined, s.
+    stop_time: Option<f64>,
+    values: Vec<f64>,
+    phase: Phase,
+    stage: Stage,
 }
 
 /// The largest mismatch between the importer's `currentCommunicationPoint` and the
@@ -79,36 +108,37 @@ impl Instance {
             text,
             interface,
             options,
-            current: Snapshot {
-                point: OperatingPoint::initial(model),
-                values,
-                phase: Phase::Instantiated,
-            },
+            stop_time: None,
+            values,
+            phase: Phase::Instantiated,
+            stage: Stage::Ready(Box::new(Initial {
+                point: OperatingPoint::initial(model.clone()),
+                model,
+            })),
         })
     }
 
     /// The phase.
     pub fn phase(&self) -> Phase {
-        self.current.phase
+        self.phase
     }
 
     /// Moves to `phase`.
     pub fn set_phase(&mut self, phase: Phase) {
-        self.current.phase = phase;
+        self.phase = phase;
     }
 
     /// `fmi2Reset`: the start values and the initial point again.
     pub fn reset(&mut self) -> Status {
-        let starts: Vec<f64> = self
+        self.values = self
             .interface
             .variables
             .iter()
             .map(|v| v.start.unwrap_or(0.0))
             .collect();
-        self.current.values = starts;
         match self.rebuild() {
             Ok(()) => {
-                self.current.phase = Phase::Instantiated;
+                self.phase = Phase::Instantiated;
                 Status::Ok
             }
             Err(message) => self.logger.error(&message),
@@ -116,35 +146,35 @@ impl Instance {
     }
 
     /// `fmi2SetupExperiment`: a tolerance, if given, replaces the model file's rtol; the
-    /// model starts at t = 0.
-    pub fn setup(&mut self, tolerance: Option<f64>, start: f64) -> Status {
+    /// model starts at t = 0; a stop time, if given, is where the integrator stops exactly
+    /// (as `gearsim run` does at its end time) and no step may go beyond.
+    pub fn setup(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Status {
         if start != 0.0 {
             return self.logger.error(&format!(
                 "startTime = {start} s: the model starts at t = 0 (its initial state)"
             ));
         }
+        let mut options = self.options.clone();
         if let Some(rtol) = tolerance {
-            let options = SimulationOptions {
-                rtol,
-                ..self.options.clone()
-            };
-            if let Err(e) = options.validate() {
-                return self.logger.error(&format!("tolerance: {e}"));
-            }
-            self.options = options;
+            options.rtol = rtol;
         }
+        options.end_time = stop.unwrap_or(END_TIME.max);
+        if let Err(e) = options.validate() {
+            return self.logger.error(&format!("fmi2SetupExperiment: {e}"));
+        }
+        self.options = options;
+        self.stop_time = stop;
         Status::Ok
     }
 
     /// The model rebuilt with the current parameter values, its initial point with the
     /// current inputs.
     fn rebuild(&mut self) -> Result<(), String> {
-        let values = &self.current.values;
         let parameters: Vec<(&str, f64)> = self
             .interface
             .variables
             .iter()
-            .zip(values)
+            .zip(&self.values)
             .filter_map(|(v, &x)| match &v.kind {
                 VariableKind::Parameter(field) => Some((field.as_str(), x)),
                 _ => None,
@@ -152,14 +182,25 @@ impl Instance {
             .collect();
         let (_, model) =
             with_parameters(MODEL_RESOURCE, &self.text, &parameters).map_err(|e| e.to_string())?;
-        let mut point = OperatingPoint::initial(model);
-        for (v, &x) in self.interface.variables.iter().zip(values) {
-            if let VariableKind::Input(k) = v.kind {
-                point.set_input(k, x);
-            }
+        let mut point = OperatingPoint::initial(model.clone());
+        for (k, x) in self.inputs() {
+            point.set_input(k, x);
         }
-        self.current.point = point;
+        self.stage = Stage::Ready(Box::new(Initial { model, point }));
         Ok(())
+    }
+
+    /// The inputs (number, value).
+    fn inputs(&self) -> Vec<(usize, f64)> {
+        self.interface
+            .variables
+            .iter()
+            .zip(&self.values)
+            .filter_map(|(v, &x)| match v.kind {
+                VariableKind::Input(k) => Some((k, x)),
+                _ => None,
+            })
+            .collect()
     }
 
     /// `fmi2GetReal`: the values at value references `vrs` into `out`.
@@ -172,10 +213,13 @@ impl Instance {
                     .error(&format!("no variable has value reference {vr}"));
             };
             *slot = match v.kind {
-                VariableKind::Output(k) => {
-                    channels.get_or_insert_with(|| self.current.point.channel_values())[k]
-                }
-                _ => self.current.values[*vr as usize],
+                VariableKind::Output(k) => match &self.stage {
+                    Stage::Ready(initial) => {
+                        channels.get_or_insert_with(|| initial.point.channel_values())[k]
+                    }
+                    Stage::Running(c) => c.outputs()[k],
+                },
+                _ => self.values[*vr as usize],
             };
         }
         Status::Ok
@@ -199,8 +243,22 @@ impl Instance {
                             .logger
                             .error(&format!("input `{name}` = {x}: not a finite number"));
                     }
-                    self.current.values[vr as usize] = x;
-                    self.current.point.set_input(k, x);
+                    self.values[vr as usize] = x;
+                    let events = match &mut self.stage {
+                        Stage::Ready(initial) => {
+                            initial.point.set_input(k, x);
+                            Ok(vec![])
+                        }
+                        Stage::Running(c) => c.set_input(k, x),
+                    };
+                    match events {
+                        Ok(events) => self.log_events(&events),
+                        Err(e) => {
+                            return self
+                                .logger
+                                .error(&format!("input `{name}` = {x} refused: {e}"))
+                        }
+                    }
                 }
                 VariableKind::Output(_) => {
                     return self
@@ -208,19 +266,16 @@ impl Instance {
                         .error(&format!("`{name}` is an output: it cannot be set"));
                 }
                 VariableKind::Parameter(_) => {
-                    if !matches!(
-                        self.current.phase,
-                        Phase::Instantiated | Phase::Initialization
-                    ) {
+                    if !matches!(self.phase, Phase::Instantiated | Phase::Initialization) {
                         return self.logger.error(&format!(
                             "parameter `{name}` is fixed after initialisation (set it before \
                              fmi2ExitInitializationMode)"
                         ));
                     }
-                    let old = self.current.values[vr as usize];
-                    self.current.values[vr as usize] = x;
+                    let old = self.values[vr as usize];
+                    self.values[vr as usize] = x;
                     if let Err(message) = self.rebuild() {
-                        self.current.values[vr as usize] = old;
+                        self.values[vr as usize] = old;
                         return self
                             .logger
                             .error(&format!("parameter `{name}` = {x} refused: {message}"));
@@ -232,9 +287,13 @@ impl Instance {
     }
 
     /// `fmi2DoStep`: from `time` (which must be the instance's) to `time + step`, events
-    /// inside the step included; on a failure the instance stays at `time`.
+    /// inside the step included. The first step starts the co-simulation; its integrator
+    /// goes on from step to step, restarted only where an input changed, so with the same
+    /// inputs the outputs at the communication points are those of `gearsim run` with its
+    /// output grid on them. After a failed step the instance fails further steps until
+    /// `fmi2SetFMUstate` or `fmi2Reset`.
     pub fn step(&mut self, time: f64, step: f64) -> Status {
-        let at = self.current.point.time();
+        let at = self.time();
         if (time - at).abs() > TIME_TOLERANCE * at.abs().max(1.0) {
             return self.logger.error(&format!(
                 "fmi2DoStep from t = {time} s, but the FMU is at t = {at} s (roll back with \
@@ -246,18 +305,17 @@ impl Instance {
                 "communicationStepSize = {step} s: must be positive"
             ));
         }
-        let options = SimulationOptions {
-            output_interval: step,
-            ..self.options.clone()
+        let to = match self.stop_time {
+            // The importer's last step lands on the stop time up to its round-off.
+            Some(stop) if (time + step - stop).abs() <= TIME_TOLERANCE * stop.max(1.0) => stop,
+            _ => time + step,
         };
-        match self.current.point.advance(time + step, &options) {
-            Ok(run) => {
-                if self.logger.debug {
-                    for e in &run.events {
-                        let message = format!("t = {:.9} s: {} → {}", e.time, e.element, e.mode);
-                        self.logger.log(Status::Ok, "logEvents", &message);
-                    }
-                }
+        let result = self
+            .running()
+            .and_then(|c| c.step_to(to).map_err(|e| e.to_string()));
+        match result {
+            Ok(events) => {
+                self.log_events(&events);
                 Status::Ok
             }
             Err(e) => self.logger.error(&format!(
@@ -266,18 +324,67 @@ impl Instance {
         }
     }
 
-    /// The time of the current communication point, s.
-    pub fn time(&self) -> f64 {
-        self.current.point.time()
+    /// The co-simulation, started from the initial point with the inputs set so far.
+    fn running(&mut self) -> Result<&mut CoSimulation, String> {
+        if let Stage::Ready(initial) = &self.stage {
+            let mut c = CoSimulation::start(initial.model.clone(), &self.options)
+                .map_err(|e| e.to_string())?;
+            for (k, x) in self.inputs() {
+                let events = c.set_input(k, x).map_err(|e| e.to_string())?;
+                self.log_events(&events);
+            }
+            self.stage = Stage::Running(c);
+        }
+        match &mut self.stage {
+            Stage::Running(c) => Ok(c),
+            Stage::Ready(_) => unreachable!("started above"),
+        }
     }
 
-    /// `fmi2GetFMUstate`: a copy of the instance's state.
-    pub fn snapshot(&self) -> Snapshot {
-        self.current.clone()
+    /// Logs located events (with logging on).
+    fn log_events(&self, events: &[planar_mech::Event]) {
+        if self.logger.debug {
+            for e in events {
+                let message = format!("t = {:.9} s: {} → {}", e.time, e.element, e.mode);
+                self.logger.log(Status::Ok, "logEvents", &message);
+            }
+        }
+    }
+
+    /// The time of the current communication point, s.
+    pub fn time(&self) -> f64 {
+        match &self.stage {
+            Stage::Ready(_) => 0.0,
+            Stage::Running(c) => c.time(),
+        }
+    }
+
+    /// `fmi2GetFMUstate`: the instance's state.
+    pub fn snapshot(&mut self) -> Result<Snapshot, String> {
+        let stage = match &mut self.stage {
+            Stage::Ready(initial) => SavedStage::Ready(initial.clone()),
+            Stage::Running(c) => SavedStage::Running(c.save().map_err(|e| e.to_string())?),
+        };
+        Ok(Snapshot {
+            values: self.values.clone(),
+            phase: self.phase,
+            stage,
+        })
     }
 
     /// `fmi2SetFMUstate`: back to a saved state.
-    pub fn restore(&mut self, snapshot: &Snapshot) {
-        self.current = snapshot.clone();
+    pub fn restore(&mut self, snapshot: &Snapshot) -> Result<(), String> {
+        match (&snapshot.stage, &mut self.stage) {
+            (SavedStage::Ready(initial), stage) => *stage = Stage::Ready(initial.clone()),
+            (SavedStage::Running(saved), Stage::Running(c)) => {
+                c.restore(saved).map_err(|e| e.to_string())?
+            }
+            (SavedStage::Running(_), Stage::Ready(_)) => {
+                return Err("the state was saved before an fmi2Reset".into())
+            }
+        }
+        self.values = snapshot.values.clone();
+        self.phase = snapshot.phase;
+        Ok(())
     }
 }

@@ -96,28 +96,19 @@ def relative_deviations(fmu, model, gearsim, tmp_path):
 
 
 def test_spur_pair_equals_gearsim_run(fmus, gearsim, tmp_path):
-    """The spur pair (rtol 1e-8): its motion agrees to 1e-9, its mesh force to 1e-8. The
-    force is 1e8 N/m times a deformation of 1e-7 m, the difference of two wheel angles of
-    2 rad, whose round-off (1 ulp = 4.4e-16 rad at 1 m radius) is already 4e-9 of the
-    10.6 N; the FMU restarts its integrator at every communication point, so it does not
-    repeat `gearsim run`'s round-off bit for bit (docs/fmu.md, limits)."""
+    """The spur pair (rtol 1e-8): every output within 1e-9 of `gearsim run` — the FMU's
+    integrator lives from one doStep to the next, so it takes the run's steps (measured:
+    0 deviation, bit for bit)."""
     d = relative_deviations(fmus["spur_gear"], MODELS / "spur_gear.json", gearsim, tmp_path)
-    assert d["gearB.phi"] < 1e-9 and d["gearB.w"] < 1e-9
-    assert d["gearwheelExternal.force"] < 1e-8
-    assert d["gearwheelExternal.deformation"] < 1e-8
+    assert max(d.values()) < 1e-9
 
 
 def test_tvd_rig_equals_gearsim_run(fmus, gearsim, tmp_path):
-    """The TVD rig (rtol 1e-6, *Fixed eta* with its power-flow events): the speeds agree to
-    within 1e-4, every output to within MSL's tube of 2e-3 of its largest value. The
-    torques differ most right after the differential motor's step at 2 s, where the
-    superimposing gear's fixed-efficiency meshes switch direction some thousand times in
-    10 ms: an event located a little earlier in one of two runs that differ by the solver
-    tolerance shifts the torque by up to 0.09 N·m there (docs/fmu.md, limits)."""
+    """The TVD rig (rtol 1e-6, *Fixed eta* with its power-flow events, some 2 000 in 3 s):
+    every output within 1e-9 of `gearsim run` — the same steps and events (measured: speeds
+    ≤ 3e-17, torques ≤ 1.3e-13 of their largest values)."""
     d = relative_deviations(fmus["tvd_rig"], MODELS / "tvd_rig.json", gearsim, tmp_path)
-    for speed in ["main_motor.w", "wheel_left.w", "wheel_right.w"]:
-        assert d[speed] < 1e-4
-    assert max(d.values()) < 2e-3
+    assert max(d.values()) < 1e-9
 
 
 def test_closed_loop_torque_vectoring(fmus, tmp_path):

@@ -46,6 +46,7 @@
 
 mod block_cholesky;
 mod body;
+mod cosimulation;
 mod elements;
 mod error;
 pub mod linear;
@@ -58,6 +59,7 @@ mod system;
 mod tree;
 
 pub use body::{BodySpec, Joint, Motion, HOUSING};
+pub use cosimulation::{CoSimulation, SavedState};
 pub use elements::{
     Applied, AppliedForce, AppliedTorque, BearingFriction, ChannelSpec, ElementContext,
     ForceElement, ForceLoad, GearMesh, GearSet, LoadKind, Loads, Motor, PlanarSpringDamper,

@@ -19,7 +19,7 @@ use crate::run::{Event, Run, Statistics};
 use crate::system::Dynamics;
 
 type Matrix = NalgebraMat<f64>;
-type State = NalgebraVec<f64>;
+pub(crate) type State = NalgebraVec<f64>;
 
 /// The stiff integration method.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
@@ -136,7 +136,7 @@ pub const RELATIVE_TOLERANCE: Bound = Bound {
 pub const TIME_RESOLUTION: f64 = 1e-12;
 
 /// The time resolution of a run to `end`, s.
-fn time_resolution(end: f64) -> f64 {
+pub(crate) fn time_resolution(end: f64) -> f64 {
     TIME_RESOLUTION * end.max(1.0)
 }
 
@@ -254,22 +254,8 @@ fn run_from(
 ) -> Result<(Run, Vec<OperatingPoint>), SimulationError> {
     options.validate()?;
     let system = RefCell::new(system);
-    let (n, roots) = {
-        let s = system.borrow();
-        (s.state_count(), s.guard_count())
-    };
-    // Consistent initial modes (a mesh at rest may be stuck, or slide at once): logged as
-    // events at the start with a row before and after, as Dymola does.
-    let mut recorder = Recorder::new(&system.borrow());
     let mut x0 = x0;
-    recorder.sample(&system, t0, &x0);
-    system.borrow().check_channel_contract(t0, &x0)?;
-    let changed = system.borrow_mut().update_modes(t0, &mut x0);
-    if changed.is_empty() {
-        recorder.run.pop_row();
-    } else {
-        recorder.log_events(&system, t0, changed, options)?;
-    }
+    let recorder = start(&system, t0, &mut x0, options)?;
     let initial_points = snapshots.iter().filter(|&&t| t <= t0);
     let mut points: Vec<OperatingPoint> = initial_points
         .map(|_| OperatingPoint::new(t0, x0.clone(), system.borrow().clone()))
@@ -277,6 +263,72 @@ fn run_from(
     let end = options.end_time;
     let stops = stop_list(system.borrow().breakpoints(t0, end), snapshots, t0, end);
     let final_points = snapshots.iter().filter(|&&t| t >= end).count();
+    let driver = Driver {
+        recorder,
+        monitor,
+        stops,
+        points: &mut points,
+        final_points,
+        start: t0,
+        options,
+    };
+    let run = with_solver(&system, t0, &x0, options, driver)?;
+    Ok((run, points))
+}
+
+/// The start of a run at `t0`: the channel contract checked and consistent initial modes (a
+/// mesh at rest may be stuck, or slide at once), logged as events at the start with a row
+/// before and after, as Dymola does. Returns the recorder holding them; `x0` is moved onto
+/// the modes' constraints.
+pub(crate) fn start(
+    system: &RefCell<Dynamics>,
+    t0: f64,
+    x0: &mut [f64],
+    options: &SimulationOptions,
+) -> Result<Recorder, SimulationError> {
+    let mut recorder = Recorder::new(&system.borrow());
+    recorder.sample(system, t0, x0);
+    system.borrow().check_channel_contract(t0, x0)?;
+    let changed = system.borrow_mut().update_modes(t0, x0);
+    if changed.is_empty() {
+        recorder.run.pop_row();
+    } else {
+        recorder.log_events(system, t0, changed, options)?;
+    }
+    Ok(recorder)
+}
+
+/// What runs an integrator once it is built: the event loop of a run ([`Driver`]) or of a
+/// co-simulation. The integrator's type (method, with or without a root function) is the
+/// loop's type parameter.
+pub(crate) trait SolverLoop {
+    /// What the loop returns.
+    type Output;
+
+    /// Runs the loop on `solver`, whose equations are those of `system`.
+    fn run<'a, Eqn, S>(
+        self,
+        solver: S,
+        system: &RefCell<Dynamics>,
+    ) -> Result<Self::Output, SimulationError>
+    where
+        Eqn: OdeEquations<T = f64, V = State> + 'a,
+        S: OdeSolverMethod<'a, Eqn> + Clone;
+}
+
+/// Builds the integrator of `options.method` for `system` from state `x0` at `t0` (with a
+/// root function over the guards where the model has guards) and runs `solver_loop` on it.
+pub(crate) fn with_solver<L: SolverLoop>(
+    system: &RefCell<Dynamics>,
+    t0: f64,
+    x0: &[f64],
+    options: &SimulationOptions,
+    solver_loop: L,
+) -> Result<L::Output, SimulationError> {
+    let (n, roots) = {
+        let s = system.borrow();
+        (s.state_count(), s.guard_count())
+    };
     let solver_error = |e: diffsol::error::DiffsolError| SimulationError::Solver {
         time: t0,
         cause: e.to_string(),
@@ -295,59 +347,44 @@ fn run_from(
             |x, _p, t, dx| system.borrow_mut().derivative(t, x, dx),
             |x, _p, t, v, jv| system.borrow_mut().jacobian_vector(t, x, v, jv),
         )
-        .init(|_p, _t, y| y.copy_from_slice(&x0), n);
-    let driver = Driver {
-        recorder,
-        monitor,
-        stops,
-        points: &mut points,
-        final_points,
-        start: t0,
-    };
+        .init(|_p, _t, y| y.copy_from_slice(x0), n);
     // A model without guards gets no root function: diffsol would evaluate it every step.
-    let run = if roots > 0 {
+    if roots > 0 {
         let guards = |x: &[f64], _p: &[f64], t, g: &mut [f64]| system.borrow_mut().guards(t, x, g);
         let problem = builder.root(guards, roots).build().map_err(solver_error)?;
-        integrate(problem, &system, options, driver, &solver_error)
+        integrate(problem, system, options, solver_loop, &solver_error)
     } else {
         let problem = builder.build().map_err(solver_error)?;
-        integrate(problem, &system, options, driver, &solver_error)
-    }?;
-    Ok((run, points))
+        integrate(problem, system, options, solver_loop, &solver_error)
+    }
 }
 
-/// Integrates `problem` with the method of `options` under the event loop [`drive`].
-fn integrate<Eqn>(
+/// Builds the integrator of `options.method` on `problem` and runs `solver_loop` on it.
+fn integrate<Eqn, L: SolverLoop>(
     mut problem: OdeSolverProblem<Eqn>,
     system: &RefCell<Dynamics>,
     options: &SimulationOptions,
-    driver: Driver,
+    solver_loop: L,
     solver_error: &dyn Fn(diffsol::error::DiffsolError) -> SimulationError,
-) -> Result<Run, SimulationError>
+) -> Result<L::Output, SimulationError>
 where
     Eqn: OdeEquationsImplicit<T = f64, V = State, M = Matrix, C = diffsol::NalgebraContext>,
 {
     problem.ode_options.max_number_timesteps = options.max_steps;
     match options.method {
-        Method::Bdf => drive(
+        Method::Bdf => solver_loop.run(
             problem.bdf::<NalgebraLU<f64>>().map_err(solver_error)?,
             system,
-            options,
-            driver,
         ),
-        Method::TrBdf2 => drive(
+        Method::TrBdf2 => solver_loop.run(
             problem.tr_bdf2::<NalgebraLU<f64>>().map_err(solver_error)?,
             system,
-            options,
-            driver,
         ),
-        Method::Esdirk34 => drive(
+        Method::Esdirk34 => solver_loop.run(
             problem
                 .esdirk34::<NalgebraLU<f64>>()
                 .map_err(solver_error)?,
             system,
-            options,
-            driver,
         ),
     }
 }
@@ -385,9 +422,9 @@ fn stop_list(breakpoints: Vec<f64>, snapshots: &[f64], start: f64, end: f64) -> 
     stops
 }
 
-/// What the event loop carries besides the solver: the recorder, the monitor, the stops
-/// still ahead and the operating points taken.
-struct Driver<'m, 'p> {
+/// The event loop of a run: the recorder, the monitor, the stops still ahead, the operating
+/// points taken and the options.
+struct Driver<'m, 'p, 'o> {
     recorder: Recorder,
     monitor: &'m mut dyn FnMut(f64) -> Control,
     stops: Vec<Stop>,
@@ -396,69 +433,74 @@ struct Driver<'m, 'p> {
     final_points: usize,
     /// The start time of the run, s (the output grid starts there).
     start: f64,
+    options: &'o SimulationOptions,
 }
 
-/// The event loop over diffsol's `step()`: steps to each stop (a breakpoint, a snapshot, the
-/// end), restarting or copying the system there.
-fn drive<'a, Eqn, S>(
-    mut solver: S,
-    system: &RefCell<Dynamics>,
-    options: &SimulationOptions,
-    driver: Driver,
-) -> Result<Run, SimulationError>
-where
-    Eqn: OdeEquations<T = f64, V = State> + 'a,
-    S: OdeSolverMethod<'a, Eqn>,
-{
-    let end = options.end_time;
-    let mut grid = Grid::new(driver.start, end, options.output_interval);
-    let Driver {
-        mut recorder,
-        monitor,
-        mut stops,
-        points,
-        final_points,
-        ..
-    } = driver;
-    let mut restarts = 0;
-    loop {
-        let t_now = solver.state().t;
-        let stop = stops.last().map_or(end, |s| s.time);
-        // A stop within the time resolution after an event is reached already.
-        let reached = if stop < end && stop - t_now <= time_resolution(end) {
-            t_now
-        } else {
-            solver
-                .set_stop_time(stop)
-                .map_err(|e| failure(system, &recorder.run.events, t_now, e.to_string()))?;
-            step_to_stop(
-                &mut solver,
-                system,
-                options,
-                &mut recorder,
-                &mut grid,
-                monitor,
-            )?
-        };
-        // Grid points up to the stop time (the solver sits exactly at `reached`).
-        grid.sample(&solver, system, &mut recorder, reached, true)?;
-        let y = solver.state().y.clone_as_vec();
-        let copy = || OperatingPoint::new(reached, y.clone(), system.borrow().clone());
-        if reached >= end {
-            points.extend((0..final_points).map(|_| copy()));
-            break;
+impl SolverLoop for Driver<'_, '_, '_> {
+    type Output = Run;
+
+    /// The event loop over diffsol's `step()`: steps to each stop (a breakpoint, a snapshot,
+    /// the end), restarting or copying the system there.
+    fn run<'a, Eqn, S>(
+        self,
+        mut solver: S,
+        system: &RefCell<Dynamics>,
+    ) -> Result<Run, SimulationError>
+    where
+        Eqn: OdeEquations<T = f64, V = State> + 'a,
+        S: OdeSolverMethod<'a, Eqn> + Clone,
+    {
+        let Driver {
+            mut recorder,
+            monitor,
+            mut stops,
+            points,
+            final_points,
+            start,
+            options,
+        } = self;
+        let end = options.end_time;
+        let mut grid = Grid::new(start, end, options.output_interval);
+        let mut restarts = 0;
+        loop {
+            let t_now = solver.state().t;
+            let stop = stops.last().map_or(end, |s| s.time);
+            // A stop within the time resolution after an event is reached already.
+            let reached = if stop < end && stop - t_now <= time_resolution(end) {
+                t_now
+            } else {
+                solver
+                    .set_stop_time(stop)
+                    .map_err(|e| failure(system, &recorder.run.events, t_now, e.to_string()))?;
+                step_to_stop(
+                    &mut solver,
+                    system,
+                    options,
+                    &mut recorder,
+                    &mut grid,
+                    monitor,
+                )?
+            };
+            // Grid points up to the stop time (the solver sits exactly at `reached`).
+            grid.sample(&solver, system, &mut recorder, reached, true)?;
+            let y = solver.state().y.clone_as_vec();
+            let copy = || OperatingPoint::new(reached, y.clone(), system.borrow().clone());
+            if reached >= end {
+                points.extend((0..final_points).map(|_| copy()));
+                break;
+            }
+            let Some(s) = stops.pop() else { break };
+            if s.snapshot {
+                points.push(copy());
+            }
+            if s.restart {
+                restarts += 1;
+                restart(&mut solver, system, reached, &y);
+            }
         }
-        let Some(s) = stops.pop() else { break };
-        if s.snapshot {
-            points.push(copy());
-        }
-        if s.restart {
-            restarts += 1;
-            restart(&mut solver, system, reached, &y);
-        }
+        recorder.finish(solver.get_statistics(), &system.borrow(), restarts);
+        Ok(recorder.run)
     }
-    recorder.finish(solver.get_statistics(), &system.borrow(), restarts);
-    Ok(recorder.run)
 }
 
 /// Steps until the solver's stop time, sampling the grid on the way and handling every
@@ -477,22 +519,10 @@ where
     S: OdeSolverMethod<'a, Eqn>,
 {
     loop {
-        let reason = solver.step().map_err(|e| {
-            failure(
-                system,
-                &recorder.run.events,
-                solver.state().t,
-                e.to_string(),
-            )
-        })?;
-        // An accepted step: a non-finite wrench on the way was recovered from.
-        system.borrow_mut().non_finite = None;
+        let reason = take_step(solver, system, recorder)?;
         let t = solver.state().t;
         if let Control::Stop(reason) = monitor(t) {
             return Err(SimulationError::Stopped { time: t, reason });
-        }
-        if let Some(f) = system.borrow_mut().failure.take() {
-            return Err(f.into_error());
         }
         match reason {
             OdeSolverStopReason::InternalTimestep => {
@@ -501,23 +531,72 @@ where
             OdeSolverStopReason::TstopReached => return Ok(t),
             OdeSolverStopReason::RootFound(t_root, _) => {
                 grid.sample(solver, system, recorder, t_root, false)?;
-                solver
-                    .state_mut_back(t_root)
-                    .map_err(|e| failure(system, &recorder.run.events, t_root, e.to_string()))?;
-                let mut y = solver.state().y.clone_as_vec();
-                recorder.sample(system, t_root, &y);
-                let changed = system.borrow_mut().update_modes(t_root, &mut y);
-                recorder.log_events(system, t_root, changed, options)?;
-                restart(solver, system, t_root, &y);
-                recorder.sample(system, t_root, &y);
+                handle_root(solver, system, options, recorder, t_root)?;
             }
         }
     }
 }
 
+/// One accepted step of `solver`, or the error of the step (the element's own failure if
+/// one was recorded during it).
+pub(crate) fn take_step<'a, Eqn, S>(
+    solver: &mut S,
+    system: &RefCell<Dynamics>,
+    recorder: &Recorder,
+) -> Result<OdeSolverStopReason<f64>, SimulationError>
+where
+    Eqn: OdeEquations<T = f64, V = State> + 'a,
+    S: OdeSolverMethod<'a, Eqn>,
+{
+    let reason = solver.step().map_err(|e| {
+        failure(
+            system,
+            &recorder.run.events,
+            solver.state().t,
+            e.to_string(),
+        )
+    })?;
+    // An accepted step: a non-finite wrench on the way was recovered from.
+    system.borrow_mut().non_finite = None;
+    if let Some(f) = system.borrow_mut().failure.take() {
+        return Err(f.into_error());
+    }
+    Ok(reason)
+}
+
+/// A located event at `t_root`: the state put back to the root, the modes switched (logged,
+/// with a row before and after) and the integrator restarted there.
+pub(crate) fn handle_root<'a, Eqn, S>(
+    solver: &mut S,
+    system: &RefCell<Dynamics>,
+    options: &SimulationOptions,
+    recorder: &mut Recorder,
+    t_root: f64,
+) -> Result<(), SimulationError>
+where
+    Eqn: OdeEquations<T = f64, V = State> + 'a,
+    S: OdeSolverMethod<'a, Eqn>,
+{
+    solver
+        .state_mut_back(t_root)
+        .map_err(|e| failure(system, &recorder.run.events, t_root, e.to_string()))?;
+    let mut y = solver.state().y.clone_as_vec();
+    recorder.sample(system, t_root, &y);
+    let changed = system.borrow_mut().update_modes(t_root, &mut y);
+    recorder.log_events(system, t_root, changed, options)?;
+    restart(solver, system, t_root, &y);
+    recorder.sample(system, t_root, &y);
+    Ok(())
+}
+
 /// The error of a failed solver call at `t`: the element's own failure if one was recorded,
 /// else the solver's, with the non-finite element, the last event and the modes.
-fn failure(system: &RefCell<Dynamics>, events: &[Event], t: f64, cause: String) -> SimulationError {
+pub(crate) fn failure(
+    system: &RefCell<Dynamics>,
+    events: &[Event],
+    t: f64,
+    cause: String,
+) -> SimulationError {
     let mut s = system.borrow_mut();
     if let Some(f) = s.failure.take() {
         return f.into_error();
@@ -593,7 +672,7 @@ impl Grid {
 }
 
 /// Writes the state back with a consistent derivative for the new mode, so the solver restarts.
-fn restart<'a, Eqn, S>(solver: &mut S, system: &RefCell<Dynamics>, t: f64, y: &[f64])
+pub(crate) fn restart<'a, Eqn, S>(solver: &mut S, system: &RefCell<Dynamics>, t: f64, y: &[f64])
 where
     Eqn: OdeEquations<T = f64, V = State> + 'a,
     S: OdeSolverMethod<'a, Eqn>,
@@ -608,8 +687,9 @@ where
 }
 
 /// Samples channels into a [`Run`] and keeps the event log.
-struct Recorder {
-    run: Run,
+#[derive(Debug, Clone)]
+pub(crate) struct Recorder {
+    pub(crate) run: Run,
     events_per_element: Vec<usize>,
     recent_events: Vec<Vec<f64>>,
     sampling_evaluations: usize,
@@ -617,7 +697,7 @@ struct Recorder {
 }
 
 impl Recorder {
-    fn new(system: &Dynamics) -> Self {
+    pub(crate) fn new(system: &Dynamics) -> Self {
         let channels = system.model.channels();
         let columns = vec![vec![]; channels.len()];
         let elements = system.model.elements.len();
@@ -636,7 +716,7 @@ impl Recorder {
 
     /// Logs mode changes at `t`; fails when an element switches more than the chattering
     /// limit allows within the window.
-    fn log_events(
+    pub(crate) fn log_events(
         &mut self,
         system: &RefCell<Dynamics>,
         t: f64,
@@ -692,7 +772,7 @@ impl Recorder {
         };
     }
 
-    fn sample(&mut self, system: &RefCell<Dynamics>, t: f64, x: &[f64]) {
+    pub(crate) fn sample(&mut self, system: &RefCell<Dynamics>, t: f64, x: &[f64]) {
         system.borrow_mut().channel_values(t, x, &mut self.row);
         self.sampling_evaluations += 1;
         self.run.push_row(t, &self.row);

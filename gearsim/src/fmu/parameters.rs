@@ -53,7 +53,40 @@ pub fn with_parameters(
     }
     let text = serde_json::to_string_pretty(&file)
         .map_err(|e| original.error(&FieldPath::root(), e.to_string()))?;
-    let loaded = LoadedModel::from_text(name, &text, Format::Json)?;
+    // The rewritten text is only parsed: errors are placed in the file the user has.
+    let in_original = |e: GearsimError| match e {
+        GearsimError::File(e) => original.error(&FieldPath::parse(&e.field), e.message),
+        other => other,
+    };
+    let rewritten = LoadedModel::from_text(name, &text, Format::Json).map_err(in_original)?;
+    let loaded = LoadedModel {
+        source: original.source.clone(),
+        model: rewritten.model,
+    };
     let model = loaded.build()?;
     Ok((loaded, model))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The spur pair of the examples, written compactly (one wheel to a line).
+    const FILE: &str = include_str!("../../../examples/models/spur_gear.json");
+    const STIFFNESS: &str = "/elements/0/stiffness/stiffness_per_width";
+
+    #[test]
+    fn a_refused_value_is_placed_in_the_file_as_written() {
+        let (loaded, _) = with_parameters("m.json", FILE, &[(STIFFNESS, 4e9)]).unwrap();
+        assert!(serde_json::to_string(&loaded.model)
+            .unwrap()
+            .contains("4000000000"));
+        let err = with_parameters("m.json", FILE, &[(STIFFNESS, -1.0)])
+            .unwrap_err()
+            .to_string();
+        // Line 11, where the mesh element starts in this file (in the rewritten,
+        // pretty-printed text it starts on another line).
+        assert!(err.starts_with("m.json:11:5: field `elements[0]`"), "{err}");
+        assert!(err.contains("stiffness_per_width"), "{err}");
+    }
 }
