@@ -44,6 +44,8 @@ pub struct CoSimulation {
     id: u64,
     next_state: u64,
     time: f64,
+    /// The stop time of the experiment, s.
+    end: f64,
     outputs: Vec<f64>,
     channels: Vec<(String, &'static str)>,
     inputs: Vec<(String, &'static str)>,
@@ -106,10 +108,10 @@ impl CoSimulation {
         let inputs = system.inputs();
         let (commands, orders) = channel();
         let (answers, replies) = channel();
-        let options = options.clone();
+        let worker_options = options.clone();
         let worker = std::thread::Builder::new()
             .name("co-simulation".into())
-            .spawn(move || work(system, &options, orders, answers))
+            .spawn(move || work(system, &worker_options, orders, answers))
             .map_err(|e| SimulationError::Stopped {
                 time: 0.0,
                 reason: format!("cannot start the co-simulation's worker thread: {e}"),
@@ -121,6 +123,7 @@ impl CoSimulation {
             id: NEXT_ID.fetch_add(1, Ordering::Relaxed),
             next_state: 0,
             time: 0.0,
+            end: options.end_time,
             outputs: vec![],
             channels,
             inputs,
@@ -177,13 +180,21 @@ impl CoSimulation {
 
     /// Integrates from the communication point reached to `to` (s), events inside the step
     /// included, and returns those events. After a failure the co-simulation fails every
-    /// further step until a saved state is restored.
+    /// further step until a saved state is restored; a refused `to` (not after the point
+    /// reached, beyond the stop time) changes nothing.
     pub fn step_to(&mut self, to: f64) -> Result<Vec<Event>, SimulationError> {
         if !(to.is_finite() && to > self.time) {
             return Err(SimulationError::InvalidOption {
                 field: "to",
                 value: to,
                 requirement: "finite and later than the communication point reached",
+            });
+        }
+        if to > self.end + time_resolution(self.end) {
+            return Err(SimulationError::InvalidOption {
+                field: "to",
+                value: to,
+                requirement: "at most the stop time of the experiment",
             });
         }
         self.send(Command::Step { to })?;
@@ -362,7 +373,13 @@ impl SolverLoop for Session<'_> {
         let mut saved: HashMap<u64, Saved<S>> = HashMap::new();
         while let Ok(command) = self.orders.recv() {
             let result = match command {
-                Command::Step { to } => self.step(&mut solver, system, &mut position, to),
+                Command::Step { to } => {
+                    let stepped = self.step(&mut solver, system, &mut position, to);
+                    if let Err(e) = &stepped {
+                        position.failed.get_or_insert_with(|| e.clone());
+                    }
+                    stepped
+                }
                 Command::SetInput { input, value } => {
                     self.set_input(&mut solver, system, &mut position, input, value)
                 }
@@ -466,38 +483,7 @@ impl Session<'_> {
         if let Some(e) = &position.failed {
             return Err(e.clone());
         }
-        let end = self.options.end_time;
-        if to > end + time_resolution(end) {
-            return Err(SimulationError::InvalidOption {
-                field: "to",
-                value: to,
-                requirement: "at most the stop time of the experiment",
-            });
-        }
-        let result = self.step_through(solver, system, position, to.min(end));
-        match result {
-            Ok(()) => {
-                position.at = to;
-                Ok(())
-            }
-            Err(e) => {
-                position.failed = Some(e.clone());
-                Err(e)
-            }
-        }
-    }
-
-    fn step_through<'a, Eqn, S>(
-        &mut self,
-        solver: &mut S,
-        system: &RefCell<Dynamics>,
-        position: &mut Position,
-        to: f64,
-    ) -> Result<(), SimulationError>
-    where
-        Eqn: OdeEquations<T = f64, V = State> + 'a,
-        S: OdeSolverMethod<'a, Eqn>,
-    {
+        let to = to.min(self.options.end_time);
         // The uninterrupted run samples every output point before an event (up to a
         // breakpoint) from the step that found it, and only then switches (restarts).
         match position.pending {
@@ -513,7 +499,10 @@ impl Session<'_> {
                 restart(solver, system, t, &y);
                 self.aim(solver, system)?;
             }
-            Pending::Root(_) | Pending::Restart(_) => return Ok(()),
+            Pending::Root(_) | Pending::Restart(_) => {
+                position.at = to;
+                return Ok(());
+            }
         }
         while solver.state().t < to {
             let reason = take_step(solver, system, &self.recorder)?;
@@ -543,6 +532,7 @@ impl Session<'_> {
                 }
             }
         }
+        position.at = to;
         Ok(())
     }
 

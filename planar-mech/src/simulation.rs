@@ -197,8 +197,9 @@ impl OperatingPoint {
     /// breakpoints included, tolerances and output interval from `options` (its end time is
     /// ignored) — and moves the point there. The modes are first made consistent at the
     /// point (an input changed since may break a stuck element loose). Returns the samples
-    /// from this point's time to `to`; on an error the point is left as it was. A
-    /// co-simulation step is `set_input` then `advance`.
+    /// from this point's time to `to`; on an error the point is left as it was. Each call
+    /// starts the integrator afresh at the point; a master that steps many times keeps it
+    /// alive with [`crate::CoSimulation`] instead.
     pub fn advance(
         &mut self,
         to: f64,

@@ -7,49 +7,12 @@
 //! sliding, 1.5 N·m static) under a 2 N·m, 1 Hz sine with a 0.5 N·m step at 0.6 s (a
 //! breakpoint), its torque `drive.tau` an input.
 
-use planar_mech::{
-    simulate, AppliedTorque, BearingFriction, BodySpec, CoSimulation, Joint, Model, ModelBuilder,
-    Run, Signal, SimulationError, SimulationOptions, HOUSING,
-};
+mod common;
 
-const J: f64 = 0.01;
+use common::{stick_slip_flywheel as flywheel, FLYWHEEL_J as J};
+use planar_mech::{simulate, CoSimulation, Run, SimulationError, SimulationOptions};
+
 const END: f64 = 2.0;
-
-fn flywheel() -> Model {
-    let drive = Signal::Sum {
-        terms: vec![
-            Signal::Sine {
-                amplitude: 2.0,
-                frequency: 1.0,
-                phase: 0.0,
-                offset: 0.0,
-                start_time: 0.0,
-            },
-            Signal::Step {
-                height: 0.5,
-                offset: 0.0,
-                start_time: 0.6,
-            },
-        ],
-    };
-    let mut m = ModelBuilder::new();
-    m.body(BodySpec::new(
-        "flywheel",
-        1.0,
-        J,
-        HOUSING,
-        Joint::revolute(0.0, 0.0),
-    ))
-    .element(BearingFriction::new(
-        "bearing",
-        "flywheel",
-        "housing",
-        vec![[0.0, 1.0]],
-        1.5,
-    ))
-    .element(AppliedTorque::new("drive", "flywheel", drive));
-    m.build().unwrap()
-}
 
 fn options(output_interval: f64) -> SimulationOptions {
     SimulationOptions {

@@ -3,56 +3,15 @@
 //! whose bearing friction sticks and slips (a lock while stuck) under a sine torque with a
 //! step (a breakpoint), and finds the events `simulate` finds, at the same times.
 
-use planar_mech::{
-    simulate, AppliedTorque, BearingFriction, BodySpec, Dynamics, Joint, Model, ModelBuilder,
-    Signal, SimulationOptions, HOUSING,
+mod common;
+
+use common::{
+    stick_slip_flywheel as model, FLYWHEEL_AMPLITUDE as AMPLITUDE, FLYWHEEL_FRICTION as FRICTION,
+    FLYWHEEL_PEAK as PEAK, FLYWHEEL_STEP_TIME as STEP_TIME,
 };
+use planar_mech::{simulate, Dynamics, Model, SimulationOptions};
 
-/// Flywheel inertia, kg·m².
-const J: f64 = 0.01;
-/// Sliding friction torque, N·m (a one-row table: constant), and the static peak factor.
-const FRICTION: f64 = 1.0;
-const PEAK: f64 = 1.5;
-/// Drive: 2 N·m sine at 1 Hz, plus a 0.5 N·m step at 0.6 s.
-const AMPLITUDE: f64 = 2.0;
-const STEP_TIME: f64 = 0.6;
 const END: f64 = 2.0;
-
-fn model() -> Model {
-    let drive = Signal::Sum {
-        terms: vec![
-            Signal::Sine {
-                amplitude: AMPLITUDE,
-                frequency: 1.0,
-                phase: 0.0,
-                offset: 0.0,
-                start_time: 0.0,
-            },
-            Signal::Step {
-                height: 0.5,
-                offset: 0.0,
-                start_time: STEP_TIME,
-            },
-        ],
-    };
-    let mut m = ModelBuilder::new();
-    m.body(BodySpec::new(
-        "flywheel",
-        1.0,
-        J,
-        HOUSING,
-        Joint::revolute(0.0, 0.0),
-    ))
-    .element(BearingFriction::new(
-        "bearing",
-        "flywheel",
-        "housing",
-        vec![[0.0, FRICTION]],
-        PEAK,
-    ))
-    .element(AppliedTorque::new("drive", "flywheel", drive));
-    m.build().unwrap()
-}
 
 /// One classical Runge–Kutta step of size `h` from (t, x), its stages evaluated no later
 /// than `before` (just before the next breakpoint: a step ending there sees the signal's
