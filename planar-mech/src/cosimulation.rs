@@ -289,7 +289,7 @@ fn work(
     let system = RefCell::new(system);
     let mut x0 = system.borrow().initial_state();
     let end = options.end_time;
-    let started = start(&system, 0.0, &mut x0, options).and_then(|recorder| {
+    let started = start(&system, 0.0, &mut x0, options, None).and_then(|recorder| {
         let mut stops = system.borrow().breakpoints(0.0, end);
         stops.reverse();
         let session = Session {

@@ -221,6 +221,12 @@ pub enum SimulationError {
         /// End of the window, s.
         to: f64,
     },
+    /// A channel asked to be recorded that the model does not have.
+    #[error("the model has no channel `{name}`")]
+    UnknownChannel {
+        /// The name asked for.
+        name: String,
+    },
     /// The run's monitor stopped it (a wall-clock limit, an interrupt).
     #[error("stopped at t = {time} s: {reason}")]
     Stopped {

@@ -72,8 +72,8 @@ pub use model::{Model, ModelBuilder};
 pub use run::{Event, Run, Statistics};
 pub use signal::{Signal, SIGNAL_FREQUENCY, SIGNAL_MAGNITUDE};
 pub use simulation::{
-    operating_points, simulate, simulate_with, Control, Method, SimulationOptions, END_TIME,
-    RELATIVE_TOLERANCE, TIME_RESOLUTION,
+    operating_points, simulate, simulate_recording, simulate_with, Control, Method,
+    SimulationOptions, END_TIME, RELATIVE_TOLERANCE, TIME_RESOLUTION,
 };
 pub use system::Dynamics;
 pub use tree::{Anchor, BodyTable, FrameState, Kinematics};

@@ -165,6 +165,31 @@ pub fn simulate_with(
     Ok(run(model, options, monitor, &[])?.0)
 }
 
+/// Simulates `model` like [`simulate_with`], recording only the channels named in
+/// `channels`, in that order (all when empty): the run holds those columns only, and an
+/// element none of whose channels is recorded is not asked for its values. A name the model
+/// does not have is [`SimulationError::UnknownChannel`].
+pub fn simulate_recording(
+    model: Model,
+    options: &SimulationOptions,
+    channels: &[String],
+    monitor: &mut dyn FnMut(f64) -> Control,
+) -> Result<Run, SimulationError> {
+    let all = model.channels();
+    let selection = channels
+        .iter()
+        .map(|name| {
+            all.iter()
+                .position(|(n, _)| n == name)
+                .ok_or_else(|| SimulationError::UnknownChannel { name: name.clone() })
+        })
+        .collect::<Result<Vec<usize>, _>>()?;
+    let system = Dynamics::new(model);
+    let x0 = system.initial_state();
+    let selection = (!channels.is_empty()).then_some(selection);
+    Ok(run_from(system, 0.0, x0, options, monitor, &[], selection)?.0)
+}
+
 /// Simulates `model` like [`simulate`] and keeps a copy of the system at each of `times`
 /// (sorted or not; times ≤ 0 give the consistent initial point, times ≥ the end time the
 /// final one): operating points with their state and every element's mode, for
@@ -189,7 +214,7 @@ fn run(
 ) -> Result<(Run, Vec<OperatingPoint>), SimulationError> {
     let system = Dynamics::new(model);
     let x0 = system.initial_state();
-    run_from(system, 0.0, x0, options, monitor, snapshots)
+    run_from(system, 0.0, x0, options, monitor, snapshots, None)
 }
 
 impl OperatingPoint {
@@ -224,6 +249,7 @@ impl OperatingPoint {
             &options,
             &mut |_| Control::Continue,
             &[to],
+            None,
         )?;
         if let Some(point) = points.pop() {
             *self = point;
@@ -244,7 +270,8 @@ impl OperatingPoint {
 }
 
 /// Runs `system` from state `x0` at time `t0` to `options.end_time`, taking operating points
-/// at `snapshots`.
+/// at `snapshots`, recording the channels of `selection` (indices into the model's channels;
+/// all when `None`).
 fn run_from(
     system: Dynamics,
     t0: f64,
@@ -252,11 +279,12 @@ fn run_from(
     options: &SimulationOptions,
     monitor: &mut dyn FnMut(f64) -> Control,
     snapshots: &[f64],
+    selection: Option<Vec<usize>>,
 ) -> Result<(Run, Vec<OperatingPoint>), SimulationError> {
     options.validate()?;
     let system = RefCell::new(system);
     let mut x0 = x0;
-    let recorder = start(&system, t0, &mut x0, options)?;
+    let recorder = start(&system, t0, &mut x0, options, selection)?;
     let initial_points = snapshots.iter().filter(|&&t| t <= t0);
     let mut points: Vec<OperatingPoint> = initial_points
         .map(|_| OperatingPoint::new(t0, x0.clone(), system.borrow().clone()))
@@ -280,14 +308,15 @@ fn run_from(
 /// The start of a run at `t0`: the channel contract checked and consistent initial modes (a
 /// mesh at rest may be stuck, or slide at once), logged as events at the start with a row
 /// before and after, as Dymola does. Returns the recorder holding them; `x0` is moved onto
-/// the modes' constraints.
+/// the modes' constraints. The recorder keeps the channels of `selection` (all when `None`).
 pub(crate) fn start(
     system: &RefCell<Dynamics>,
     t0: f64,
     x0: &mut [f64],
     options: &SimulationOptions,
+    selection: Option<Vec<usize>>,
 ) -> Result<Recorder, SimulationError> {
-    let mut recorder = Recorder::new(&system.borrow());
+    let mut recorder = Recorder::new(&system.borrow(), selection);
     recorder.sample(system, t0, x0);
     system.borrow().check_channel_contract(t0, x0)?;
     let changed = system.borrow_mut().update_modes(t0, x0);
@@ -694,24 +723,55 @@ pub(crate) struct Recorder {
     events_per_element: Vec<usize>,
     recent_events: Vec<Vec<f64>>,
     sampling_evaluations: usize,
+    /// Every channel's value at the sample.
     row: Vec<f64>,
+    /// The recorded channels' places in `row` (`None`: all) and their values.
+    selection: Option<(Vec<usize>, Vec<f64>)>,
+    /// Per element: whether one of its channels is recorded, and how many it has.
+    elements: Vec<(bool, usize)>,
 }
 
 impl Recorder {
-    pub(crate) fn new(system: &Dynamics) -> Self {
-        let channels = system.model.channels();
+    /// A recorder of the channels of `selection` (indices into [`Model::channels`]; all
+    /// when `None`).
+    pub(crate) fn new(system: &Dynamics, selection: Option<Vec<usize>>) -> Self {
+        let all = system.model.channels();
+        let counts: Vec<usize> = system
+            .model
+            .elements
+            .iter()
+            .map(|e| e.channels().len())
+            .collect();
+        let mut first = all.len() - counts.iter().sum::<usize>();
+        let elements = counts
+            .iter()
+            .map(|&count| {
+                let places = first..first + count;
+                first += count;
+                let recorded = selection
+                    .as_ref()
+                    .is_none_or(|s| s.iter().any(|i| places.contains(i)));
+                (recorded, count)
+            })
+            .collect();
+        let channels = match &selection {
+            Some(s) => s.iter().map(|&i| all[i].clone()).collect(),
+            None => all,
+        };
         let columns = vec![vec![]; channels.len()];
-        let elements = system.model.elements.len();
+        let element_count = system.model.elements.len();
         Self {
             run: Run {
                 channels,
                 columns,
                 ..Run::default()
             },
-            events_per_element: vec![0; elements],
-            recent_events: vec![vec![]; elements],
+            events_per_element: vec![0; element_count],
+            recent_events: vec![vec![]; element_count],
             sampling_evaluations: 0,
             row: vec![],
+            selection: selection.map(|s| (s, vec![])),
+            elements,
         }
     }
 
@@ -774,9 +834,19 @@ impl Recorder {
     }
 
     pub(crate) fn sample(&mut self, system: &RefCell<Dynamics>, t: f64, x: &[f64]) {
-        system.borrow_mut().channel_values(t, x, &mut self.row);
+        let elements = self.selection.as_ref().map(|_| self.elements.as_slice());
+        system
+            .borrow_mut()
+            .channel_values_of(t, x, elements, &mut self.row);
         self.sampling_evaluations += 1;
-        self.run.push_row(t, &self.row);
+        match &mut self.selection {
+            Some((places, values)) => {
+                values.clear();
+                values.extend(places.iter().map(|&i| self.row[i]));
+                self.run.push_row(t, values);
+            }
+            None => self.run.push_row(t, &self.row),
+        }
     }
 }
 

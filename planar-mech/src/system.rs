@@ -568,15 +568,23 @@ impl Dynamics {
         Ok(())
     }
 
-    pub(crate) fn record_elements(&self, t: f64, x: &[f64], out: &mut Vec<f64>) {
-        for (i, e) in self.model.elements.iter().enumerate() {
-            e.record(&self.context(i, t, x), out);
-        }
-    }
-
     /// The values of every channel of [`Model::channels`] at (t, x), in that order, into
     /// `row` (cleared first).
     pub fn channel_values(&mut self, t: f64, x: &[f64], row: &mut Vec<f64>) {
+        self.channel_values_of(t, x, None, row);
+    }
+
+    /// [`Dynamics::channel_values`], but of the elements whose entry of `elements` is
+    /// `Some(true)` only when `elements` is given: the others are not asked, their channels'
+    /// places hold zeros (`Some(false)`: as many as the element has channels — the entries
+    /// carry that count as `(recorded, count)`).
+    pub(crate) fn channel_values_of(
+        &mut self,
+        t: f64,
+        x: &[f64],
+        elements: Option<&[(bool, usize)]>,
+        row: &mut Vec<f64>,
+    ) {
         let mut dx = vec![0.0; x.len()];
         self.derivative(t, x, &mut dx);
         self.failure = None;
@@ -595,7 +603,12 @@ impl Dynamics {
                 ]);
             }
         }
-        self.record_elements(t, x, row);
+        for (i, e) in self.model.elements.iter().enumerate() {
+            match elements.map(|r| r[i]) {
+                Some((false, count)) => row.resize(row.len() + count, 0.0),
+                _ => e.record(&self.context(i, t, x), row),
+            }
+        }
     }
 
     /// The model (its elements in their current modes).

@@ -26,7 +26,7 @@ pub mod simulation;
 use std::path::Path;
 
 use planar_mech::{
-    simulate_with, BodySpec, Control, Model, ModelBuilder, ModelError, Run, SimulationError,
+    simulate_recording, BodySpec, Control, Model, ModelBuilder, ModelError, Run, SimulationError,
 };
 use serde::{Deserialize, Serialize};
 
@@ -179,7 +179,7 @@ impl LoadedModel {
     }
 
     /// [`LoadedModel::run`] with a monitor called after every accepted step with the time
-    /// reached (progress, a wall-clock limit, an interrupt: see [`planar_mech::simulate_with`]).
+    /// reached (progress, a wall-clock limit, an interrupt: see [`planar_mech::simulate_with`]; only `output.channels` are recorded: [`planar_mech::simulate_recording`]).
     pub fn run_with(&self, monitor: &mut dyn FnMut(f64) -> Control) -> Result<Run, GearsimError> {
         let model = self.build()?;
         let channels = &self.model.output.channels;
@@ -219,12 +219,8 @@ impl LoadedModel {
                 return Err(self.error(&path, format!("the model has no channel `{c}`")));
             }
         }
-        let run = simulate_with(model, &options, monitor)
-            .map_err(|e| GearsimError::Simulation(e.to_string()))?;
-        if channels.is_empty() {
-            Ok(run)
-        } else {
-            crate::result::select(&run, channels).map_err(GearsimError::Simulation)
-        }
+        // Only the selected channels are recorded: the budget above is the run's memory.
+        simulate_recording(model, &options, channels, monitor)
+            .map_err(|e| GearsimError::Simulation(e.to_string()))
     }
 }

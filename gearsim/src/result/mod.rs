@@ -107,25 +107,3 @@ pub fn atomic(
     }
     result
 }
-
-/// The run with only the channels `names`, in that order (time, events and statistics kept);
-/// a missing channel is an error naming it.
-pub fn select(run: &Run, names: &[String]) -> Result<Run, String> {
-    let mut out = Run {
-        channels: vec![],
-        time: run.time.clone(),
-        columns: vec![],
-        events: run.events.clone(),
-        statistics: run.statistics.clone(),
-    };
-    for name in names {
-        let i = run
-            .channels
-            .iter()
-            .position(|(n, _)| n == name)
-            .ok_or_else(|| format!("no channel `{name}` in the run"))?;
-        out.channels.push(run.channels[i].clone());
-        out.columns.push(run.columns[i].clone());
-    }
-    Ok(out)
-}

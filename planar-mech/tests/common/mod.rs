@@ -74,6 +74,11 @@ pub const FLYWHEEL_STEP_TIME: f64 = 0.6;
 /// A flywheel whose bearing friction sticks and slips (a lock while stuck) under a sine
 /// torque with a step (a breakpoint); the torque `drive.tau` is the model's input.
 pub fn stick_slip_flywheel() -> Model {
+    stick_slip_flywheel_builder().build().unwrap()
+}
+
+/// The builder of [`stick_slip_flywheel`], to add elements to.
+pub fn stick_slip_flywheel_builder() -> ModelBuilder {
     let drive = Signal::Sum {
         terms: vec![
             Signal::Sine {
@@ -106,5 +111,5 @@ pub fn stick_slip_flywheel() -> Model {
         FLYWHEEL_PEAK,
     ))
     .element(AppliedTorque::new("drive", "flywheel", drive));
-    m.build().unwrap()
+    m
 }
