@@ -37,41 +37,7 @@ pub fn model_description(
             units.push(&v.unit);
         }
     }
-    let type_name = |unit: &str| format!("Real_{unit}");
-    let variables = interface
-        .variables
-        .iter()
-        .enumerate()
-        .map(|(vr, v)| {
-            let (causality, variability, initial) = match v.kind {
-                VariableKind::Input(_) => (Causality::Input, Variability::Continuous, None),
-                VariableKind::Output(_) => (
-                    Causality::Output,
-                    Variability::Continuous,
-                    Some(Initial::Calculated),
-                ),
-                VariableKind::Parameter(_) => (
-                    Causality::Parameter,
-                    Variability::Fixed,
-                    Some(Initial::Exact),
-                ),
-            };
-            ScalarVariable {
-                name: v.name.clone(),
-                value_reference: vr as u32,
-                description: Some(v.description.clone()),
-                causality,
-                variability: Some(variability),
-                initial,
-                elem: ScalarVariableElement::Real(Real {
-                    declared_type: Some(type_name(&v.unit)),
-                    start: v.start,
-                    derivative: None,
-                    reinit: None,
-                }),
-            }
-        })
-        .collect();
+    let variables = scalar_variables(interface);
     // ScalarVariable indices are 1-based (FMI 2.0 §2.2.8).
     // The outputs, which are also the initial unknowns of a co-simulation FMU.
     let output_dependencies = || -> Vec<Fmi2VariableDependency> {
@@ -117,28 +83,8 @@ pub fn model_description(
             can_not_use_memory_management_functions: Some(true),
             ..CoSimulation::default()
         }),
-        unit_definitions: Some(UnitDefinitions {
-            units: units
-                .iter()
-                .map(|u| Fmi2Unit {
-                    name: (*u).into(),
-                    ..Fmi2Unit::default()
-                })
-                .collect(),
-        }),
-        type_definitions: Some(TypeDefinitions {
-            types: units
-                .iter()
-                .map(|u| SimpleType {
-                    name: type_name(u),
-                    description: None,
-                    elem: SimpleTypeElement::Real(RealAttributes {
-                        unit: Some((*u).into()),
-                        ..RealAttributes::default()
-                    }),
-                })
-                .collect(),
-        }),
+        unit_definitions: Some(unit_definitions(&units)),
+        type_definitions: Some(type_definitions(&units)),
         model_variables: ModelVariables { variables },
         model_structure: ModelStructure {
             outputs: Outputs { unknowns: outputs },
@@ -149,6 +95,88 @@ pub fn model_description(
         },
         ..Fmi2ModelDescription::default()
     };
+    in_schema_order(&md, &log_categories, &experiment)
+}
+
+/// The name of the simple type of `unit`'s real variables.
+fn type_name(unit: &str) -> String {
+    format!("Real_{unit}")
+}
+
+/// The scalar variables of `interface`, value references in its order.
+fn scalar_variables(interface: &Interface) -> Vec<ScalarVariable> {
+    interface
+        .variables
+        .iter()
+        .enumerate()
+        .map(|(vr, v)| {
+            let (causality, variability, initial) = match v.kind {
+                VariableKind::Input(_) => (Causality::Input, Variability::Continuous, None),
+                VariableKind::Output(_) => (
+                    Causality::Output,
+                    Variability::Continuous,
+                    Some(Initial::Calculated),
+                ),
+                VariableKind::Parameter(_) => (
+                    Causality::Parameter,
+                    Variability::Fixed,
+                    Some(Initial::Exact),
+                ),
+            };
+            ScalarVariable {
+                name: v.name.clone(),
+                value_reference: vr as u32,
+                description: Some(v.description.clone()),
+                causality,
+                variability: Some(variability),
+                initial,
+                elem: ScalarVariableElement::Real(Real {
+                    declared_type: Some(type_name(&v.unit)),
+                    start: v.start,
+                    derivative: None,
+                    reinit: None,
+                }),
+            }
+        })
+        .collect()
+}
+
+/// One unit definition per unit.
+fn unit_definitions(units: &[&str]) -> UnitDefinitions {
+    UnitDefinitions {
+        units: units
+            .iter()
+            .map(|u| Fmi2Unit {
+                name: (*u).into(),
+                ..Fmi2Unit::default()
+            })
+            .collect(),
+    }
+}
+
+/// One real simple type per unit ([`type_name`]).
+fn type_definitions(units: &[&str]) -> TypeDefinitions {
+    TypeDefinitions {
+        types: units
+            .iter()
+            .map(|u| SimpleType {
+                name: type_name(u),
+                description: None,
+                elem: SimpleTypeElement::Real(RealAttributes {
+                    unit: Some((*u).into()),
+                    ..RealAttributes::default()
+                }),
+            })
+            .collect(),
+    }
+}
+
+/// `md` as XML with `log_categories` and `experiment` where the FMI 2.0 schema orders them.
+fn in_schema_order(
+    md: &Fmi2ModelDescription,
+    log_categories: &LogCategories,
+    experiment: &DefaultExperiment,
+) -> Result<String, GearsimError> {
     let error = |e: fmi_schema::Error| GearsimError::Fmu(format!("modelDescription.xml: {e}"));
     // fmi-schema writes `LogCategories` and `DefaultExperiment` before `UnitDefinitions` and
     // `TypeDefinitions`, which the FMI 2.0 schema orders first: they are written alone and
@@ -156,14 +184,14 @@ pub fn model_description(
     // `<Derivatives/>`, which the schema forbids (a co-simulation FMU without exposed states
     // has none): it is left out (docs/decisions.md §24).
     let mut xml =
-        fmi_schema::serialize(&md, false)
+        fmi_schema::serialize(md, false)
             .map_err(error)?
             .replacen("<Derivatives/>", "", 1);
     let at = xml
         .find("<ModelVariables")
         .ok_or_else(|| GearsimError::Fmu("modelDescription.xml without ModelVariables".into()))?;
-    let placed = fmi_schema::serialize(&log_categories, true).map_err(error)?
-        + &fmi_schema::serialize(&experiment, true).map_err(error)?;
+    let placed = fmi_schema::serialize(log_categories, true).map_err(error)?
+        + &fmi_schema::serialize(experiment, true).map_err(error)?;
     xml.insert_str(at, &placed);
     Ok(xml)
 }
