@@ -8,7 +8,7 @@
 //! | name | law |
 //! |---|---|
 //! | `linear` | [`Linear`]: F = c_γ b δ + d b δ̇ |
-//! | `nonlinear` | [`Nonlinear`]: F = (c_γ b δ_k/p)(δ/δ_k)^p below the knee δ_k, c_γ b (δ − δ_k) + c_γ b δ_k/p above (C¹; ISO 6336 p = 4/3), + d b δ̇ |
+//! | `nonlinear` | [`Nonlinear`]: F = (c_γ b δ_k/p)(δ/δ_k)^p below the knee δ_k, c_γ b (δ − δ_k) + c_γ b δ_k/p above (C¹; ISO 6336 p = 4/3), a cubic below 10 nm, + d b δ̇ |
 //! | `mesh_cycle` | [`MeshCycle`]: F = c(x) b δ + d b δ̇, c(x) single/double-contact zones over each base pitch (x = roll fraction), mean exactly c_γα |
 //! | `damaged_tooth` | [`DamagedTooth`]: any law, both parts × factor while one tooth of wheel A or B is within ±ε_α/2 pitches of the pitch point |
 //! | `table` | [`Table`]: F = b w(δ), w interpolated linearly in a `[δ, w]` table (N/m per face width), + d b δ̇ |
@@ -40,7 +40,7 @@ mod test_support;
 pub use damaged_tooth::{DamagedTooth, Wheel};
 pub use linear::Linear;
 pub use mesh_cycle::MeshCycle;
-pub use nonlinear::Nonlinear;
+pub use nonlinear::{Nonlinear, DEFORMATION_RESOLUTION};
 pub use table::Table;
 
 use gear_core::GearError;

@@ -10,6 +10,7 @@ use crate::invalid;
 /// Load-dependent mesh stiffness, continuous and C¹, per unit face width b:
 ///
 /// ```text
+/// F_elastic =  b (c₁ δ + c₃ δ³)                     for δ < δ_r (only 1 < p < 2)
 /// F_elastic = (c_γ b δ_k / p) (δ/δ_k)^p           for δ < δ_k
 /// F_elastic =  c_γ b (δ − δ_k) + c_γ b δ_k / p      for δ ≥ δ_k
 /// F_damping =  d b dδ/dt
@@ -19,6 +20,18 @@ use crate::invalid;
 /// continuously at δ = δ_k (`knee`, m); the tangent stiffness below the knee is
 /// c_γ b (δ/δ_k)^(p−1). d is the damping per face width (N·s/m²), p ≥ 1 the `exponent`
 /// (p = 1 is the linear law; δ_k = 0 too).
+///
+/// Below the resolution δ_r = min([`DEFORMATION_RESOLUTION`], δ_k) (10 nm) the power law is
+/// replaced by the odd cubic with its force f_r and stiffness p f_r/δ_r at δ_r:
+/// c₁ = (3 − p) f_r / (2 δ_r), c₃ = (p − 1) f_r / (2 δ_r³) (per width). For 1 < p < 2 the
+/// power law's curvature p (p − 1) f_r δ^(p−2)/δ_r^p grows without bound as δ → 0, so its
+/// tangent stiffness is not Lipschitz there; a backlash-free (double-flank) mesh that carries
+/// no load sits at δ ≈ 0, where the stiff solver's Newton iteration then fails step after
+/// step (docs/decisions.md §29). The cubic is C¹ at δ_r, has bounded curvature, a positive
+/// stiffness c₁ at zero ((3 − p)/(2p) of that at δ_r) and, odd, a smooth force through zero in a
+/// double-flank mesh; it differs from the power law by at most 5.4 % of f_r (p = 4/3), and
+/// f_r is 19 mN per mm of face width at the defaults. For p = 1 and p ≥ 2 the law is used
+/// as it is (its curvature is bounded).
 ///
 /// Source: ISO 6336-1 low-load correction c' ∝ (F_t/b)^0.25 below 100 N/mm, so δ ∝ w^0.75
 /// and w ∝ δ^(4/3). With c_γ = 20 N/(mm·µm) the line load of 100 N/mm is reached at
@@ -59,7 +72,9 @@ impl Nonlinear {
     pub fn force_per_width(&self, deformation: f64) -> f64 {
         let (k, knee, p) = (self.stiffness_per_width, self.knee, self.exponent);
         let d = deformation.max(0.0);
-        if d < knee {
+        if let Some((c1, c3, _)) = self.cubic().filter(|c| d < c.2) {
+            c1 * d + c3 * d * d * d
+        } else if d < knee {
             k * knee / p * (d / knee).powf(p)
         } else {
             k * (d - knee) + k * knee / p
@@ -69,13 +84,38 @@ impl Nonlinear {
     /// Tangent stiffness per metre of face width dF/dδ at deformation δ (m), N/m².
     pub fn tangent_stiffness_per_width(&self, deformation: f64) -> f64 {
         let d = deformation.max(0.0);
-        if d < self.knee {
+        if let Some((c1, c3, _)) = self.cubic().filter(|c| d < c.2) {
+            c1 + 3.0 * c3 * d * d
+        } else if d < self.knee {
             self.stiffness_per_width * (d / self.knee).powf(self.exponent - 1.0)
         } else {
             self.stiffness_per_width
         }
     }
+
+    /// The cubic below the resolution, (c₁ in N/m², c₃ in N/m⁴, δ_r in m), for 1 < p < 2
+    /// and a knee > 0; `None` where the power law is used down to zero.
+    fn cubic(&self) -> Option<(f64, f64, f64)> {
+        let (k, knee, p) = (self.stiffness_per_width, self.knee, self.exponent);
+        let resolution = DEFORMATION_RESOLUTION.min(knee);
+        if !(p > 1.0 && p < 2.0 && resolution > 0.0) {
+            return None;
+        }
+        let force = k * knee / p * (resolution / knee).powf(p);
+        Some((
+            (3.0 - p) * force / (2.0 * resolution),
+            (p - 1.0) * force / (2.0 * resolution.powi(3)),
+            resolution,
+        ))
+    }
 }
+
+/// The deformation below which [`Nonlinear`]'s power law (1 < p < 2) is replaced by a cubic
+/// with bounded curvature, m: 10 nm, a hundredth of the backlash resolution
+/// ([`gear_core::BACKLASH_RESOLUTION`]) and a five-hundredth of the default knee (5 µm); the
+/// law's force there is 19 mN per mm of face width at the defaults, the cubic's departure
+/// from it at most 1 mN per mm — loads no drive model resolves.
+pub const DEFORMATION_RESOLUTION: f64 = 1e-8;
 
 impl Default for Nonlinear {
     /// The paper's 2e10 N/m² and 2e7 N·s/m², knee 5 µm, exponent 4/3.
@@ -178,6 +218,71 @@ mod tests {
             let right = (law.force_per_width(5e-6 + d) - law.force_per_width(5e-6)) / d;
             assert_relative_eq!(left, 2e10, max_relative = 1e-4);
             assert_relative_eq!(right, 2e10, max_relative = 1e-4);
+        }
+    }
+
+    #[test]
+    fn below_the_resolution_a_cubic_with_bounded_curvature_joins_the_power_law() {
+        let law = Nonlinear::default();
+        let (k, knee, p, r) = (2e10, 5e-6, 4.0 / 3.0, DEFORMATION_RESOLUTION);
+        let power = |d: f64| k * knee / p * (d / knee).powf(p);
+        let f_r = power(r);
+        // 19 mN per mm of face width at 10 nm.
+        assert_relative_eq!(f_r * 1e-3, 1.890e-2, max_relative = 1e-3);
+        // C¹ at δ_r: force and stiffness of the power law there, from either side.
+        let h = 1e-6 * r;
+        assert_relative_eq!(
+            law.force_per_width(r - h),
+            power(r - h),
+            max_relative = 1e-9
+        );
+        assert_relative_eq!(
+            law.tangent_stiffness_per_width(r * (1.0 - 1e-12)),
+            p * f_r / r,
+            max_relative = 1e-9
+        );
+        assert_relative_eq!(
+            law.tangent_stiffness_per_width(r),
+            p * f_r / r,
+            max_relative = 1e-12
+        );
+        // Positive stiffness at zero: (3 − p)/(2p) of the stiffness at δ_r.
+        assert_relative_eq!(
+            law.tangent_stiffness_per_width(0.0),
+            (3.0 - p) / (2.0 * p) * p * f_r / r,
+            max_relative = 1e-12
+        );
+        // Within 5.4 % of f_r of the power law, monotone, and of bounded curvature: the
+        // second difference never exceeds the cubic's 3 (p − 1) f_r / δ_r², where the power
+        // law's grows as δ^(p−2).
+        let n = 1000;
+        let bound = 3.0 * (p - 1.0) * f_r / (r * r);
+        let step = r / n as f64;
+        for i in 1..n {
+            let d = i as f64 * step;
+            let f = law.force_per_width(d);
+            assert!(
+                (f - power(d)).abs() <= 0.054 * f_r,
+                "{d}: {f} vs {}",
+                power(d)
+            );
+            assert!(f > law.force_per_width(d - step));
+            let curvature = (law.force_per_width(d + step) - 2.0 * f
+                + law.force_per_width(d - step))
+                / (step * step);
+            assert!(curvature.abs() <= bound * (1.0 + 1e-3), "{d}: {curvature}");
+        }
+        let tiny = 1e-6 * r;
+        assert!(p * (p - 1.0) * power(tiny) / (tiny * tiny) > 1e3 * bound);
+        // p ≥ 2 (bounded curvature) and p = 1 keep the power law down to zero.
+        for p in [1.0, 2.0, 3.0] {
+            let law = Nonlinear::new(k, 0.0, knee, p).unwrap();
+            let d = 0.5 * r;
+            assert_relative_eq!(
+                law.force_per_width(d),
+                k * knee / p * (d / knee).powf(p),
+                max_relative = 1e-12
+            );
         }
     }
 
