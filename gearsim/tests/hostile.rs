@@ -135,6 +135,17 @@ fn cases() -> Vec<Case> {
             &[],
         ),
         case("backlash_1nm", CAR, &at("/backlash"), json!(1e-9), 0, &[]),
+        // The DIN 3990 car under the stick-slip machine, backlash-free: its unloaded
+        // superimposing-gear meshes sit at δ ≈ 0 of the nonlinear law (once 30–130 s).
+        case("din_backlash_0", DIN, &at("/backlash"), json!(0.0), 0, &[]),
+        case(
+            "din_backlash_1nm",
+            DIN,
+            &at("/backlash"),
+            json!(1e-9),
+            0,
+            &[],
+        ),
         // Breakpoints at the time resolution.
         case(
             "breakpoint_1e-20",
@@ -345,4 +356,80 @@ fn the_wall_clock_limit_stops_a_long_run_and_leaves_no_result() {
     let o = gearsim(&["run", path.to_str().unwrap(), "--wall-limit=-1"]);
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("no wall-clock limit"));
+}
+
+/// One progress line `gearsim: NAME: t = T s of END s (P %), W s wall` as (T, END, P, W).
+fn progress_line(line: &str, name: &str) -> Option<(f64, f64, f64, f64)> {
+    let rest = line.strip_prefix(&format!("gearsim: {name}: t = "))?;
+    let (t, rest) = rest.split_once(" s of ")?;
+    let (end, rest) = rest.split_once(" s (")?;
+    let (percent, rest) = rest.split_once(" %), ")?;
+    let wall = rest.strip_suffix(" s wall")?;
+    Some((
+        t.parse().ok()?,
+        end.parse().ok()?,
+        percent.parse().ok()?,
+        wall.parse().ok()?,
+    ))
+}
+
+#[test]
+fn progress_lines_report_the_time_reached_at_the_set_interval() {
+    let dir = temp_dir("progress");
+    let mut model = shipped(DIN);
+    model["simulation"]["end_time"] = json!(0.5);
+    let path = dir.join("progress.json");
+    std::fs::write(&path, model.to_string()).unwrap();
+    let (file, out) = (path.to_str().unwrap(), dir.to_str().unwrap());
+    // stderr is a pipe, no terminal: lines, no bar.
+    let started = Instant::now();
+    let o = gearsim(&["run", file, "--out", out, "--progress-interval", "0.05"]);
+    let wall = started.elapsed().as_secs_f64();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(0), "{err}");
+    let lines: Vec<_> = err
+        .lines()
+        .map(|l| progress_line(l, "progress").unwrap_or_else(|| panic!("not progress: {l}")))
+        .collect();
+    println!("{} progress lines in {wall:.2} s:\n{err}", lines.len());
+    assert!(lines.len() >= 2, "{err}");
+    let mut previous = (0.0, 0.0);
+    for &(t, end, percent, line_wall) in &lines {
+        // The simulated time reached never falls and stays within the run, the share is
+        // t / end, the wall time since the start rises by at least the interval (printed
+        // to 1 ms) and stays within the run's.
+        assert_eq!(end, 0.5);
+        assert!(t >= previous.0 && t <= end, "{t} after {}", previous.0);
+        assert!(
+            (percent - 100.0 * t / end).abs() <= 0.05 + 1e-9,
+            "{percent} at {t}"
+        );
+        assert!(
+            line_wall - previous.1 >= 0.05 - 1e-3,
+            "{line_wall} after {}",
+            previous.1
+        );
+        assert!(line_wall <= wall, "{line_wall} > {wall}");
+        previous = (t, line_wall);
+    }
+    // The default interval (10 s) prints nothing in a run this short; a bad interval is
+    // refused.
+    let started = Instant::now();
+    let o = gearsim(&["run", file, "--out", out]);
+    assert_eq!(o.status.code(), Some(0));
+    if started.elapsed().as_secs_f64() < 10.0 {
+        assert!(
+            o.stderr.is_empty(),
+            "{}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+    }
+    for bad in ["0", "-1", "inf", "1e300"] {
+        let o = gearsim(&["run", file, &format!("--progress-interval={bad}")]);
+        assert_eq!(o.status.code(), Some(2), "{bad}");
+        assert!(
+            String::from_utf8_lossy(&o.stderr).contains("no progress interval"),
+            "{bad}"
+        );
+    }
 }

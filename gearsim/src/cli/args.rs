@@ -56,6 +56,11 @@ pub enum Command {
         /// Stop the run (exit code 1, no result) after this many seconds of wall time.
         #[arg(long, value_name = "SECONDS", value_parser = super::monitor::wall_limit)]
         wall_limit: Option<f64>,
+        /// Wall time between two progress lines on stderr when it is not a terminal (on a
+        /// terminal a bar shows instead).
+        #[arg(long, value_name = "SECONDS", default_value_t = 10.0,
+              value_parser = super::monitor::progress_interval)]
+        progress_interval: f64,
     },
     /// Exports a model file with an `fmu` section as an FMI 2.0 Co-Simulation FMU
     /// (docs/fmu.md).

@@ -5,6 +5,7 @@
 //! gearsim laws                                   # every friction, stiffness, forcing and tyre law
 //! gearsim template din3990 [--kind friction]     # a default instance in the model-file format
 //! gearsim run MODEL.json|MODEL.toml --out DIR [--format csv|mat] [--wall-limit SECONDS]
+//!              [--progress-interval SECONDS]
 //! gearsim check MODEL                            # build without simulating: bodies, elements, channels
 //! gearsim channels RESULT.csv                    # the channels with units
 //! gearsim model RESULT.csv                       # the resolved model that produced the result
@@ -68,7 +69,8 @@ pub fn execute(cli: Cli) -> ExitCode {
             out,
             format,
             wall_limit,
-        } => run::run(&model, &out, format, wall_limit),
+            progress_interval,
+        } => run::run(&model, &out, format, wall_limit, progress_interval),
         Command::Check { model } => run::check(&model),
         Command::Fmu { model, out, binary } => fmu::fmu(&model, &out, binary.as_deref()),
         Command::Modes { model, at, out } => analysis::modes(&model, at, &out),

@@ -19,17 +19,19 @@ fn stem(path: &Path) -> String {
 
 /// Reads the model, simulates it, writes `out/<model stem>.<csv|mat>` with its provenance
 /// and returns the report: simulated and wall time, rows, events, solver statistics and the
-/// file. Progress shows on stderr ([`RunMonitor`]); a run longer than `wall_limit` seconds
-/// stops. A run that fails — a bad file, a failed simulation, a result that cannot be
-/// written — removes a previous result of the same name, so no stale result looks current.
+/// file. Progress shows on stderr ([`RunMonitor`]: a bar on a terminal, else a line every
+/// `progress_interval` seconds of wall time); a run longer than `wall_limit` seconds stops.
+/// A run that fails — a bad file, a failed simulation, a result that cannot be written —
+/// removes a previous result of the same name, so no stale result looks current.
 pub fn run(
     model: &Path,
     out: &Path,
     format: Format,
     wall_limit: Option<f64>,
+    progress_interval: f64,
 ) -> Result<String, GearsimError> {
     let stem = stem(model);
-    let report = simulate(model, out, &stem, format, wall_limit);
+    let report = simulate(model, out, &stem, format, wall_limit, progress_interval);
     if report.is_err() {
         let _ = remove(out, &stem, format);
     }
@@ -43,12 +45,13 @@ fn simulate(
     stem: &str,
     format: Format,
     wall_limit: Option<f64>,
+    progress_interval: f64,
 ) -> Result<String, GearsimError> {
     let loaded = LoadedModel::read(model)?;
     let resolved = loaded.resolved()?;
     let started = Instant::now();
     let end = loaded.model.simulation.end_time;
-    let mut monitor = RunMonitor::new(stem, end, wall_limit);
+    let mut monitor = RunMonitor::new(stem, end, wall_limit, progress_interval);
     let run = loaded.run_with(&mut |t| monitor.check(t));
     monitor.finish();
     let run = run?;
