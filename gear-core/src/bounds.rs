@@ -3,7 +3,7 @@
 //! §23). A law's `validate` checks its fields with [`Bound::check`]; the error names the
 //! field, the value and the range with its reason.
 
-use crate::error::GearError;
+use crate::parameter::{require, InvalidParameter};
 
 /// A closed range [`min`, `max`] of a parameter with the requirement in words (unit and
 /// reason), as the error gives it.
@@ -19,16 +19,13 @@ pub struct Bound {
 
 impl Bound {
     /// `value` if it is finite and inside the range, else an error naming `field`.
-    pub fn check(&self, field: &str, value: f64) -> Result<f64, GearError> {
-        if value.is_finite() && value >= self.min && value <= self.max {
-            Ok(value)
-        } else {
-            Err(GearError::InvalidParameter {
-                field: field.to_string(),
-                value,
-                requirement: self.requirement,
-            })
-        }
+    pub fn check(
+        &self,
+        field: impl std::fmt::Display,
+        value: f64,
+    ) -> Result<f64, InvalidParameter> {
+        let inside = value.is_finite() && value >= self.min && value <= self.max;
+        require(field, value, inside, self.requirement)
     }
 }
 

@@ -7,10 +7,11 @@
 use nalgebra::Vector2;
 
 use crate::backlash::{self, FlankMode};
-use crate::error::{require_non_negative, GearError};
+use crate::error::GearError;
 use crate::kinematics::{MeshKinematics, WheelState};
 use crate::laws::{Compression, ForcingError, FrictionLaw, MeshState, StiffnessLaw};
 use crate::pair::PairGeometry;
+use crate::parameter::require_non_negative;
 
 /// Force and torque on one wheel centre, world frame.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]

@@ -2,19 +2,14 @@
 
 use thiserror::Error;
 
+use crate::parameter::InvalidParameter;
+
 /// An invalid gear parameter or an impossible mesh configuration.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum GearError {
     /// A numeric parameter is outside its admissible range (or NaN).
-    #[error("invalid parameter `{field}` = {}: must be {requirement}", Number(*.value))]
-    InvalidParameter {
-        /// Dotted name of the parameter, e.g. `wheel_a.teeth`.
-        field: String,
-        /// The offending value.
-        value: f64,
-        /// What the value must satisfy, in words.
-        requirement: &'static str,
-    },
+    #[error(transparent)]
+    InvalidParameter(#[from] InvalidParameter),
     /// Two wheels cannot mesh (different module, both internal, …).
     #[error("wheels cannot mesh: {reason}")]
     Incompatible {
@@ -48,57 +43,14 @@ pub enum GearError {
     },
 }
 
-/// A value as an error shows it: in exponent form when it is very small or very large
-/// (`5e-324`, `2e19`), else as written (`0.5`, `NaN`).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Number(pub f64);
-
-impl std::fmt::Display for Number {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        let magnitude = self.0.abs();
-        if magnitude != 0.0 && !(1e-4..1e16).contains(&magnitude) {
-            write!(f, "{:e}", self.0)
-        } else {
-            write!(f, "{}", self.0)
+impl GearError {
+    /// The same error with `prefix.` put before an invalid parameter's field name (a law's
+    /// parameter named where the law sits, e.g. `terms[1].eccentricity`); other errors as
+    /// they are.
+    pub fn prefixed(self, prefix: &str) -> Self {
+        match self {
+            GearError::InvalidParameter(p) => GearError::InvalidParameter(p.prefixed(prefix)),
+            other => other,
         }
-    }
-}
-
-/// Checks that `value` is finite and strictly positive.
-pub fn require_positive(field: &str, value: f64) -> Result<f64, GearError> {
-    if value.is_finite() && value > 0.0 {
-        Ok(value)
-    } else {
-        Err(GearError::InvalidParameter {
-            field: field.to_string(),
-            value,
-            requirement: "finite and > 0",
-        })
-    }
-}
-
-/// Checks that `value` is finite and not negative.
-pub fn require_non_negative(field: &str, value: f64) -> Result<f64, GearError> {
-    if value.is_finite() && value >= 0.0 {
-        Ok(value)
-    } else {
-        Err(GearError::InvalidParameter {
-            field: field.to_string(),
-            value,
-            requirement: "finite and >= 0",
-        })
-    }
-}
-
-/// Checks that `value` is finite (any sign).
-pub fn require_finite(field: &str, value: f64) -> Result<f64, GearError> {
-    if value.is_finite() {
-        Ok(value)
-    } else {
-        Err(GearError::InvalidParameter {
-            field: field.to_string(),
-            value,
-            requirement: "finite",
-        })
     }
 }

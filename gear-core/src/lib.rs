@@ -36,6 +36,7 @@ mod kinematics;
 pub mod laws;
 pub mod outline;
 mod pair;
+mod parameter;
 mod wheel;
 
 pub use backlash::FlankMode;
@@ -43,13 +44,17 @@ pub use bounds::{Bound, BACKLASH_RESOLUTION};
 pub use contact::{
     FrictionMode, GearContact, MeshEvaluation, MeshModes, Wrench, EVENT_FREE_LOAD_SMOOTHING,
 };
-pub use error::{require_finite, require_non_negative, require_positive, GearError, Number};
+pub use error::GearError;
 pub use kinematics::{MeshKinematics, WheelState};
 pub use laws::{
     Compression, DrivingWheel, ForcingError, ForcingValue, FrictionLaw, MeshState, StiffnessLaw,
     StiffnessParts,
 };
 pub use pair::{inverse_involute, involute, MeshGeometry, PairConstants, PairGeometry, PairKind};
+pub use parameter::{
+    require, require_efficiency, require_finite, require_non_negative, require_positive, Dotted,
+    InvalidParameter, Number,
+};
 pub use wheel::{Toothing, Wheel, WheelParameters};
 
 /// Re-exported so law crates can register catalogue entries without naming the dependency.

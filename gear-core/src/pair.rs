@@ -6,6 +6,7 @@
 //! the internal pair the signed ISO 21771 convention (z₂ < 0) is written out with `k = −1`.
 
 use crate::error::GearError;
+use crate::parameter::InvalidParameter;
 use crate::wheel::{Toothing, Wheel};
 
 /// Involute function inv α = tan α − α.
@@ -142,11 +143,12 @@ impl PairGeometry {
         let x_sum = pa.profile_shift + k * pb.profile_shift;
         let inv_w0 = involute(alpha) + 2.0 * alpha.tan() * x_sum / z_sum;
         if inv_w0.is_nan() || inv_w0 <= 0.0 {
-            return Err(GearError::InvalidParameter {
-                field: "profile_shift".into(),
-                value: x_sum,
-                requirement: "such that the working pressure angle stays positive",
-            });
+            return Err(InvalidParameter::new(
+                "profile_shift",
+                x_sum,
+                "such that the working pressure angle stays positive",
+            )
+            .into());
         }
         let nominal_pressure_angle = inverse_involute(inv_w0);
         let base_radius_sum = wheel_b.base_radius + k * wheel_a.base_radius;

@@ -2,7 +2,10 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::{require_finite, require_non_negative, require_positive, GearError};
+use crate::error::GearError;
+use crate::parameter::{
+    require_finite, require_non_negative, require_positive, Dotted, InvalidParameter,
+};
 
 /// Whether the teeth point outwards (external wheel) or inwards (ring gear).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -76,32 +79,27 @@ impl WheelParameters {
     pub fn build(&self, name: &str) -> Result<Wheel, GearError> {
         let field = |f: &str| format!("{name}.{f}");
         if self.teeth == 0 {
-            return Err(GearError::InvalidParameter {
-                field: field("teeth"),
-                value: 0.0,
-                requirement: "at least 1",
-            });
+            return Err(InvalidParameter::new(field("teeth"), 0.0, "at least 1").into());
         }
-        let module = require_positive(&field("module"), self.module)?;
-        let alpha = require_positive(&field("pressure_angle"), self.pressure_angle)?;
+        let module = require_positive(Dotted(name, "module"), self.module)?;
+        let alpha = require_positive(Dotted(name, "pressure_angle"), self.pressure_angle)?;
         if alpha >= std::f64::consts::FRAC_PI_2 {
-            return Err(GearError::InvalidParameter {
-                field: field("pressure_angle"),
-                value: alpha,
-                requirement: "below π/2 rad",
-            });
+            return Err(
+                InvalidParameter::new(field("pressure_angle"), alpha, "below π/2 rad").into(),
+            );
         }
         let width = crate::bounds::FACE_WIDTH_TO_MODULE;
         if width.check("", self.face_width / module).is_err() {
-            return Err(GearError::InvalidParameter {
-                field: field("face_width"),
-                value: self.face_width,
-                requirement: width.requirement,
-            });
+            return Err(InvalidParameter::new(
+                field("face_width"),
+                self.face_width,
+                width.requirement,
+            )
+            .into());
         }
-        let x = require_finite(&field("profile_shift"), self.profile_shift)?;
-        let ha = require_non_negative(&field("addendum"), self.addendum)?;
-        let hf = require_non_negative(&field("dedendum"), self.dedendum)?;
+        let x = require_finite(Dotted(name, "profile_shift"), self.profile_shift)?;
+        let ha = require_non_negative(Dotted(name, "addendum"), self.addendum)?;
+        let hf = require_non_negative(Dotted(name, "dedendum"), self.dedendum)?;
         let z = f64::from(self.teeth);
         let reference_radius = 0.5 * module * z;
         let base_radius = reference_radius * alpha.cos();
@@ -116,18 +114,20 @@ impl WheelParameters {
             ),
         };
         if root_radius.is_nan() || root_radius <= 0.0 {
-            return Err(GearError::InvalidParameter {
-                field: field("teeth"),
-                value: z,
-                requirement: "large enough for a positive root radius",
-            });
+            return Err(InvalidParameter::new(
+                field("teeth"),
+                z,
+                "large enough for a positive root radius",
+            )
+            .into());
         }
         if self.toothing == Toothing::Internal && tip_radius <= base_radius {
-            return Err(GearError::InvalidParameter {
-                field: field("addendum"),
-                value: ha,
-                requirement: "small enough that the ring's tip circle lies outside its base circle",
-            });
+            return Err(InvalidParameter::new(
+                field("addendum"),
+                ha,
+                "small enough that the ring's tip circle lies outside its base circle",
+            )
+            .into());
         }
         Ok(Wheel {
             parameters: self.clone(),

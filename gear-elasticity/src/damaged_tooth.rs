@@ -3,10 +3,10 @@
 use std::f64::consts::TAU;
 
 use gear_core::catalogue::StiffnessLawEntry;
-use gear_core::{Compression, GearError, PairConstants, StiffnessLaw, StiffnessParts};
+use gear_core::{require, Compression, GearError, PairConstants, StiffnessLaw, StiffnessParts};
 use serde::{Deserialize, Serialize};
 
-use crate::{invalid, Linear};
+use crate::Linear;
 
 /// Wheel A or wheel B of the pair. Serialised as `"a"` or `"b"`.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -135,10 +135,9 @@ impl StiffnessLaw for DamagedTooth {
     }
 
     fn validate(&self) -> Result<(), GearError> {
-        if !(0.0..=1.0).contains(&self.factor) {
-            return Err(invalid("factor", self.factor, "in [0, 1]"));
-        }
-        self.law.validate().map_err(in_healthy)
+        let factor = self.factor;
+        require("factor", factor, (0.0..=1.0).contains(&factor), "in [0, 1]")?;
+        self.law.validate().map_err(|e| e.prefixed("healthy"))
     }
 
     fn validate_for(&self, pair: &PairConstants) -> Result<(), GearError> {
@@ -146,30 +145,16 @@ impl StiffnessLaw for DamagedTooth {
             Wheel::A => pair.teeth_a,
             Wheel::B => pair.teeth_b,
         };
-        if f64::from(self.tooth) >= teeth {
-            return Err(invalid(
-                "tooth",
-                f64::from(self.tooth),
-                "a tooth of the chosen wheel: 0 ≤ tooth < its number of teeth",
-            ));
-        }
-        self.law.validate_for(pair).map_err(in_healthy)
-    }
-}
-
-/// An error of the healthy law, its field under `healthy`.
-fn in_healthy(e: GearError) -> GearError {
-    match e {
-        GearError::InvalidParameter {
-            field,
-            value,
-            requirement,
-        } => GearError::InvalidParameter {
-            field: format!("healthy.{field}"),
-            value,
-            requirement,
-        },
-        other => other,
+        let tooth = f64::from(self.tooth);
+        require(
+            "tooth",
+            tooth,
+            tooth < teeth,
+            "a tooth of the chosen wheel: 0 ≤ tooth < its number of teeth",
+        )?;
+        self.law
+            .validate_for(pair)
+            .map_err(|e| e.prefixed("healthy"))
     }
 }
 

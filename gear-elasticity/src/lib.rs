@@ -43,16 +43,5 @@ pub use mesh_cycle::MeshCycle;
 pub use nonlinear::{Nonlinear, DEFORMATION_RESOLUTION};
 pub use table::Table;
 
-use gear_core::GearError;
-
-/// An `InvalidParameter` error for `field` = `value`.
-pub(crate) fn invalid(field: &str, value: f64, requirement: &'static str) -> GearError {
-    GearError::InvalidParameter {
-        field: field.to_string(),
-        value,
-        requirement,
-    }
-}
-
 /// The version of this crate (results record it as provenance).
 pub const VERSION: &str = env!("CARGO_PKG_VERSION");

@@ -2,10 +2,10 @@
 
 use gear_core::bounds::{DAMPING_PER_WIDTH, STIFFNESS_PER_WIDTH};
 use gear_core::catalogue::StiffnessLawEntry;
-use gear_core::{require_non_negative, Compression, GearError, StiffnessLaw, StiffnessParts};
+use gear_core::{
+    require, require_non_negative, Compression, GearError, StiffnessLaw, StiffnessParts,
+};
 use serde::{Deserialize, Serialize};
-
-use crate::invalid;
 
 /// Load-dependent mesh stiffness, continuous and C¹, per unit face width b:
 ///
@@ -143,9 +143,9 @@ impl StiffnessLaw for Nonlinear {
         STIFFNESS_PER_WIDTH.check("stiffness_per_width", self.stiffness_per_width)?;
         DAMPING_PER_WIDTH.check("damping_per_width", self.damping_per_width)?;
         require_non_negative("knee", self.knee)?;
-        if !(self.exponent.is_finite() && self.exponent >= 1.0) {
-            return Err(invalid("exponent", self.exponent, "finite and >= 1"));
-        }
+        let exponent = self.exponent;
+        let ok = exponent.is_finite() && exponent >= 1.0;
+        require("exponent", exponent, ok, "finite and >= 1")?;
         Ok(())
     }
 }

@@ -1,10 +1,8 @@
 //! Measured or computed force–deformation curve, interpolated linearly.
 
 use gear_core::catalogue::StiffnessLawEntry;
-use gear_core::{Compression, GearError, StiffnessLaw, StiffnessParts};
+use gear_core::{require, require_finite, Compression, GearError, StiffnessLaw, StiffnessParts};
 use serde::{Deserialize, Serialize};
-
-use crate::invalid;
 
 /// Elastic force from a table of deformation δ (m) against force per metre of face width
 /// w (N/m), interpolated linearly and extrapolated beyond the last point with the slope of
@@ -80,54 +78,38 @@ impl StiffnessLaw for Table {
 
     fn validate(&self) -> Result<(), GearError> {
         gear_core::bounds::DAMPING_PER_WIDTH.check("damping_per_width", self.damping_per_width)?;
-        if self.points.len() < 2 {
-            return Err(invalid(
-                "points",
-                self.points.len() as f64,
-                "a list of at least two [deformation, force] points",
-            ));
-        }
+        let count = self.points.len() as f64;
+        require(
+            "points",
+            count,
+            count >= 2.0,
+            "a list of at least two [deformation, force] points",
+        )?;
         let mut previous: Option<[f64; 2]> = None;
         for (i, &[d, w]) in self.points.iter().enumerate() {
-            let field = |name: &str| format!("points[{i}].{name}");
-            if !d.is_finite() {
-                return Err(invalid(&field("deformation"), d, "finite"));
-            }
-            if !w.is_finite() {
-                return Err(invalid(&field("force"), w, "finite"));
-            }
+            let deformation = format_args!("points[{i}].deformation");
+            let force = format_args!("points[{i}].force");
+            require_finite(deformation, d)?;
+            require_finite(force, w)?;
             match previous {
                 None => {
-                    if d != 0.0 {
-                        return Err(invalid(
-                            &field("deformation"),
-                            d,
-                            "0 (the table starts at [0, 0])",
-                        ));
-                    }
-                    if w != 0.0 {
-                        return Err(invalid(
-                            &field("force"),
-                            w,
-                            "0 (the table starts at [0, 0])",
-                        ));
-                    }
+                    let start = "0 (the table starts at [0, 0])";
+                    require(deformation, d, d == 0.0, start)?;
+                    require(force, w, w == 0.0, start)?;
                 }
                 Some([d_prev, w_prev]) => {
-                    if d <= d_prev {
-                        return Err(invalid(
-                            &field("deformation"),
-                            d,
-                            "greater than the previous point's (strictly increasing)",
-                        ));
-                    }
-                    if w < w_prev {
-                        return Err(invalid(
-                            &field("force"),
-                            w,
-                            "not less than the previous point's (monotone)",
-                        ));
-                    }
+                    require(
+                        deformation,
+                        d,
+                        d > d_prev,
+                        "greater than the previous point's (strictly increasing)",
+                    )?;
+                    require(
+                        force,
+                        w,
+                        w >= w_prev,
+                        "not less than the previous point's (monotone)",
+                    )?;
                 }
             }
             previous = Some([d, w]);

@@ -170,7 +170,7 @@ mod tests {
         );
         assert!(matches!(
             Eccentricity::new(Wheel::A, f64::NAN, 0.0),
-            Err(GearError::InvalidParameter { .. })
+            Err(GearError::InvalidParameter(_))
         ));
     }
 

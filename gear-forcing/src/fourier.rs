@@ -1,7 +1,9 @@
 //! Fourier series in one wheel's angle, of rotation or mesh order.
 
 use gear_core::catalogue::ForcingErrorEntry;
-use gear_core::{require_finite, ForcingError, ForcingValue, GearError, PairConstants};
+use gear_core::{
+    require_finite, ForcingError, ForcingValue, GearError, InvalidParameter, PairConstants,
+};
 use serde::{Deserialize, Serialize};
 
 use crate::Wheel;
@@ -97,17 +99,18 @@ impl ForcingError for Fourier {
     fn validate(&self) -> Result<(), GearError> {
         let (na, np) = (self.amplitudes.len(), self.phases.len());
         if na != np {
-            return Err(GearError::InvalidParameter {
-                field: format!("phases.len() [amplitudes.len() = {na}]"),
-                value: np as f64,
-                requirement: "equal to amplitudes.len()",
-            });
+            return Err(InvalidParameter::new(
+                format!("phases.len() [amplitudes.len() = {na}]"),
+                np as f64,
+                "equal to amplitudes.len()",
+            )
+            .into());
         }
         for (k, a) in self.amplitudes.iter().enumerate() {
-            require_finite(&format!("amplitudes[{k}]"), *a)?;
+            require_finite(format_args!("amplitudes[{k}]"), *a)?;
         }
         for (k, p) in self.phases.iter().enumerate() {
-            require_finite(&format!("phases[{k}]"), *p)?;
+            require_finite(format_args!("phases[{k}]"), *p)?;
         }
         Ok(())
     }

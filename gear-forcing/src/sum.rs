@@ -54,18 +54,8 @@ impl ForcingError for Sum {
 
     fn validate(&self) -> Result<(), GearError> {
         for (i, t) in self.terms.iter().enumerate() {
-            t.validate().map_err(|e| match e {
-                GearError::InvalidParameter {
-                    field,
-                    value,
-                    requirement,
-                } => GearError::InvalidParameter {
-                    field: format!("terms[{i}].{field}"),
-                    value,
-                    requirement,
-                },
-                other => other,
-            })?;
+            t.validate()
+                .map_err(|e| e.prefixed(&format!("terms[{i}]")))?;
         }
         Ok(())
     }

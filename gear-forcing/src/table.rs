@@ -3,7 +3,9 @@
 use std::f64::consts::TAU;
 
 use gear_core::catalogue::ForcingErrorEntry;
-use gear_core::{require_finite, ForcingError, ForcingValue, GearError, PairConstants};
+use gear_core::{
+    require, require_finite, ForcingError, ForcingValue, GearError, InvalidParameter, PairConstants,
+};
 use serde::{Deserialize, Serialize};
 
 use crate::Wheel;
@@ -143,28 +145,21 @@ impl ForcingError for Table {
 
     fn validate(&self) -> Result<(), GearError> {
         if self.points.len() < 2 {
-            return Err(GearError::InvalidParameter {
-                field: "points.len()".into(),
-                value: self.points.len() as f64,
-                requirement: ">= 2",
-            });
+            return Err(
+                InvalidParameter::new("points.len()", self.points.len() as f64, ">= 2").into(),
+            );
         }
         for (i, [angle, distance]) in self.points.iter().enumerate() {
-            if !(0.0..TAU).contains(angle) {
-                return Err(GearError::InvalidParameter {
-                    field: format!("points[{i}][0]"),
-                    value: *angle,
-                    requirement: "an angle in [0, 2π) rad",
-                });
-            }
-            if i > 0 && *angle <= self.points[i - 1][0] {
-                return Err(GearError::InvalidParameter {
-                    field: format!("points[{i}][0]"),
-                    value: *angle,
-                    requirement: "greater than the previous angle (strictly increasing)",
-                });
-            }
-            require_finite(&format!("points[{i}][1]"), *distance)?;
+            let field = format_args!("points[{i}][0]");
+            let in_turn = (0.0..TAU).contains(angle);
+            require(field, *angle, in_turn, "an angle in [0, 2π) rad")?;
+            require(
+                field,
+                *angle,
+                i == 0 || *angle > self.points[i - 1][0],
+                "greater than the previous angle (strictly increasing)",
+            )?;
+            require_finite(format_args!("points[{i}][1]"), *distance)?;
         }
         Ok(())
     }

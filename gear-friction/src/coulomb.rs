@@ -1,7 +1,7 @@
 //! Coulomb friction with a constant coefficient.
 
 use gear_core::catalogue::FrictionLawEntry;
-use gear_core::{require_non_negative, FrictionLaw, GearError, MeshState};
+use gear_core::{require, require_non_negative, FrictionLaw, GearError, MeshState};
 use serde::{Deserialize, Serialize};
 
 use crate::MeshLosses;
@@ -55,15 +55,14 @@ impl FrictionLaw for Coulomb {
 
     fn validate(&self) -> Result<(), GearError> {
         require_non_negative("mu", self.mu)?;
-        if self.peak >= 1.0 && self.peak.is_finite() {
-            Ok(())
-        } else {
-            Err(GearError::InvalidParameter {
-                field: "peak".into(),
-                value: self.peak,
-                requirement: "finite and >= 1",
-            })
-        }
+        let peak = self.peak;
+        require(
+            "peak",
+            peak,
+            peak >= 1.0 && peak.is_finite(),
+            "finite and >= 1",
+        )?;
+        Ok(())
     }
 }
 

@@ -5,7 +5,7 @@ use gear_core::{FrictionLaw, GearError, MeshState};
 use serde::{Deserialize, Serialize};
 
 use crate::efficiency::MeshLosses;
-use crate::validate::require_efficiency;
+use gear_core::require_efficiency;
 
 /// Fixed mesh efficiency: P_out = η P_in at steady state, η = `efficiency_a_to_b` when wheel A
 /// drives and `efficiency_b_to_a` when B drives (the paper's 97 % per stage). The friction

@@ -42,7 +42,6 @@ mod niemann_winter;
 mod no_friction;
 mod regularized;
 mod smoothed;
-mod validate;
 mod viscous;
 
 pub use coulomb::Coulomb;

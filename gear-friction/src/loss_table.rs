@@ -1,11 +1,13 @@
 //! The MSL LossyGear loss table.
 
 use gear_core::catalogue::FrictionLawEntry;
-use gear_core::{FrictionLaw, GearError, MeshState};
+use gear_core::{
+    require, require_efficiency, require_non_negative, FrictionLaw, GearError, InvalidParameter,
+    MeshState,
+};
 use serde::{Deserialize, Serialize};
 
 use crate::efficiency::MeshLosses;
-use crate::validate::require_efficiency;
 
 /// MSL `Rotational.Components.LossyGear` loss table, so Modelica gearboxes port unchanged:
 /// rows `[|ω_A|, η_mf1, η_mf2, τ_bf1, τ_bf2]` — speed of wheel A relative to the carrier
@@ -83,25 +85,22 @@ impl FrictionLaw for LossTable {
 
     fn validate(&self) -> Result<(), GearError> {
         if self.rows.is_empty() {
-            return Err(GearError::InvalidParameter {
-                field: "rows".into(),
-                value: 0.0,
-                requirement: "at least one row",
-            });
+            return Err(InvalidParameter::new("rows", 0.0, "at least one row").into());
         }
         for (i, r) in self.rows.iter().enumerate() {
             let field = |c: &str| format!("rows[{i}].{c}");
-            if !(r[0].is_finite() && r[0] >= 0.0) || (i > 0 && r[0] <= self.rows[i - 1][0]) {
-                return Err(GearError::InvalidParameter {
-                    field: field("speed"),
-                    value: r[0],
-                    requirement: "finite, >= 0 and strictly increasing",
-                });
-            }
-            require_efficiency(&field("eta_mf1"), r[1])?;
-            require_efficiency(&field("eta_mf2"), r[2])?;
-            gear_core::require_non_negative(&field("tau_bf1"), r[3])?;
-            gear_core::require_non_negative(&field("tau_bf2"), r[4])?;
+            let increasing = i == 0 || r[0] > self.rows[i - 1][0];
+            let speed_ok = r[0].is_finite() && r[0] >= 0.0 && increasing;
+            require(
+                field("speed"),
+                r[0],
+                speed_ok,
+                "finite, >= 0 and strictly increasing",
+            )?;
+            require_efficiency(field("eta_mf1"), r[1])?;
+            require_efficiency(field("eta_mf2"), r[2])?;
+            require_non_negative(field("tau_bf1"), r[3])?;
+            require_non_negative(field("tau_bf2"), r[4])?;
         }
         Ok(())
     }

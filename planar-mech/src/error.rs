@@ -1,6 +1,6 @@
 //! Errors of model building and simulation.
 
-use gear_core::{GearError, Number};
+use gear_core::{GearError, InvalidParameter, Number};
 use thiserror::Error;
 
 use crate::run::Event;
@@ -9,15 +9,8 @@ use crate::run::Event;
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum ModelError {
     /// A numeric parameter is outside its admissible range (or NaN).
-    #[error("invalid parameter `{field}` = {}: must be {requirement}", Number(*.value))]
-    InvalidParameter {
-        /// Dotted name of the parameter, e.g. `planet.mass`.
-        field: String,
-        /// The offending value.
-        value: f64,
-        /// What the value must satisfy.
-        requirement: &'static str,
-    },
+    #[error(transparent)]
+    InvalidParameter(#[from] InvalidParameter),
     /// A body name is used twice (or is the reserved name `housing`).
     #[error("duplicate body name `{0}`")]
     DuplicateBody(String),
@@ -49,63 +42,6 @@ pub enum ModelError {
         /// What is wrong.
         reason: String,
     },
-}
-
-impl ModelError {
-    /// Shorthand for [`ModelError::InvalidParameter`].
-    pub fn invalid(field: impl Into<String>, value: f64, requirement: &'static str) -> Self {
-        ModelError::InvalidParameter {
-            field: field.into(),
-            value,
-            requirement,
-        }
-    }
-
-    /// `owner.field` must be finite and ≥ 0.
-    pub fn require_non_negative(owner: &str, field: &str, value: f64) -> Result<(), Self> {
-        Self::require(
-            owner,
-            field,
-            value,
-            value.is_finite() && value >= 0.0,
-            "finite and >= 0",
-        )
-    }
-
-    /// `owner.field` must be finite and > 0.
-    pub fn require_positive(owner: &str, field: &str, value: f64) -> Result<(), Self> {
-        Self::require(
-            owner,
-            field,
-            value,
-            value.is_finite() && value > 0.0,
-            "finite and > 0",
-        )
-    }
-
-    /// `owner.field` must be finite.
-    pub fn require_finite(owner: &str, field: &str, value: f64) -> Result<(), Self> {
-        Self::require(owner, field, value, value.is_finite(), "finite")
-    }
-
-    /// `owner.field` = `value` must satisfy `ok` (described by `requirement`).
-    pub fn require(
-        owner: &str,
-        field: &str,
-        value: f64,
-        ok: bool,
-        requirement: &'static str,
-    ) -> Result<(), Self> {
-        if ok {
-            Ok(())
-        } else {
-            Err(Self::invalid(
-                format!("{owner}.{field}"),
-                value,
-                requirement,
-            ))
-        }
-    }
 }
 
 /// A failure while an element evaluates its forces (inside the right-hand side).

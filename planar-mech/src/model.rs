@@ -2,6 +2,8 @@
 
 use nalgebra::Vector2;
 
+use gear_core::InvalidParameter;
+
 use crate::body::{BodySpec, Motion};
 use crate::elements::{ElementContext, ForceElement};
 use crate::error::ModelError;
@@ -60,7 +62,7 @@ impl ModelBuilder {
     pub fn build(self) -> Result<Model, ModelError> {
         for (i, g) in self.gravity.iter().enumerate() {
             if !g.is_finite() {
-                return Err(ModelError::invalid(format!("gravity[{i}]"), *g, "finite"));
+                return Err(InvalidParameter::new(format!("gravity[{i}]"), *g, "finite").into());
             }
         }
         let tree = Tree::new(&self.bodies)?;

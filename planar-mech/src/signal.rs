@@ -1,8 +1,7 @@
 //! Time signals that drive sources and prescribed motions (MSL Blocks.Sources semantics).
 
+use gear_core::{require, require_positive, Bound, Dotted};
 use serde::{Deserialize, Serialize};
-
-use gear_core::Bound;
 
 use crate::error::ModelError;
 
@@ -153,11 +152,9 @@ impl Signal {
     /// Checks every number — values within [`SIGNAL_MAGNITUDE`], frequencies within
     /// [`SIGNAL_FREQUENCY`], times finite; `field` prefixes the names in errors.
     pub fn validate(&self, field: &str) -> Result<(), ModelError> {
-        let check = |bound: Bound, name: &str, v: f64| {
-            bound
-                .check(name, v)
-                .map(|_| ())
-                .map_err(|_| ModelError::invalid(format!("{field}.{name}"), v, bound.requirement))
+        let check = |bound: Bound, name: &str, v: f64| -> Result<(), ModelError> {
+            bound.check(Dotted(field, name), v)?;
+            Ok(())
         };
         let magnitude = |name: &str, v: f64| check(SIGNAL_MAGNITUDE, name, v);
         let finite = |name: &str, v: f64| check(FINITE, name, v);
@@ -181,15 +178,8 @@ impl Signal {
                 magnitude("height", *height)?;
                 magnitude("offset", *offset)?;
                 finite("start_time", *start_time)?;
-                if duration.is_finite() && *duration > 0.0 {
-                    Ok(())
-                } else {
-                    Err(ModelError::invalid(
-                        format!("{field}.duration"),
-                        *duration,
-                        "finite and > 0",
-                    ))
-                }
+                require_positive(Dotted(field, "duration"), *duration)?;
+                Ok(())
             }
             Signal::Sine {
                 amplitude,
@@ -205,34 +195,26 @@ impl Signal {
                 finite("start_time", *start_time)
             }
             Signal::Table { points } => {
-                if points.len() < 2 {
-                    return Err(ModelError::invalid(
-                        format!("{field}.points"),
-                        points.len() as f64,
-                        "at least two points",
-                    ));
-                }
+                let count = points.len() as f64;
+                let enough = count >= 2.0;
+                require(
+                    Dotted(field, "points"),
+                    count,
+                    enough,
+                    "at least two points",
+                )?;
                 for (i, p) in points.iter().enumerate() {
                     finite(&format!("points[{i}].t"), p[0])?;
                     magnitude(&format!("points[{i}].y"), p[1])?;
-                    if i > 0 && p[0] <= points[i - 1][0] {
-                        return Err(ModelError::invalid(
-                            format!("{field}.points[{i}].t"),
-                            p[0],
-                            "strictly increasing",
-                        ));
-                    }
+                    let increasing = i == 0 || p[0] > points[i - 1][0];
+                    let time = format_args!("{field}.points[{i}].t");
+                    require(time, p[0], increasing, "strictly increasing")?;
                 }
                 Ok(())
             }
             Signal::Sum { terms } => {
-                if terms.is_empty() {
-                    return Err(ModelError::invalid(
-                        format!("{field}.terms"),
-                        0.0,
-                        "at least one term",
-                    ));
-                }
+                let some = !terms.is_empty();
+                require(Dotted(field, "terms"), 0.0, some, "at least one term")?;
                 for (i, term) in terms.iter().enumerate() {
                     term.validate(&format!("{field}.terms[{i}]"))?;
                 }

@@ -3,6 +3,7 @@
 
 use std::collections::HashMap;
 
+use gear_core::{require_finite, InvalidParameter};
 use nalgebra::{DMatrix, Matrix2, Vector2, Vector3};
 
 use crate::body::{BodySpec, Joint, Motion, HOUSING};
@@ -78,14 +79,6 @@ pub(crate) struct Tree {
     pub table: BodyTable,
 }
 
-fn finite(field: String, v: f64) -> Result<f64, ModelError> {
-    if v.is_finite() {
-        Ok(v)
-    } else {
-        Err(ModelError::invalid(field, v, "finite"))
-    }
-}
-
 impl Tree {
     /// The name of every joint coordinate, in coordinate order: `<body>.angle` (revolute, the
     /// angle relative to the parent), `<body>.s` (prismatic), `<body>.x`, `<body>.y`,
@@ -124,29 +117,31 @@ impl Tree {
             }
             for (field, v) in [("mass", s.mass), ("inertia", s.inertia)] {
                 if !(v.is_finite() && v >= 0.0) {
-                    return Err(ModelError::invalid(
+                    return Err(InvalidParameter::new(
                         format!("{}.{field}", s.name),
                         v,
                         "finite and >= 0",
-                    ));
+                    )
+                    .into());
                 }
             }
             let o = s.joint.offset();
-            finite(format!("{}.joint.offset[0]", s.name), o.x)?;
-            finite(format!("{}.joint.offset[1]", s.name), o.y)?;
+            require_finite(format_args!("{}.joint.offset[0]", s.name), o.x)?;
+            require_finite(format_args!("{}.joint.offset[1]", s.name), o.y)?;
             match &s.joint {
                 Joint::Prismatic { axis, .. } => {
                     let n = Vector2::new(axis[0], axis[1]).norm();
                     if !(n.is_finite() && n > 0.0) {
-                        return Err(ModelError::invalid(
+                        return Err(InvalidParameter::new(
                             format!("{}.joint.axis", s.name),
                             n,
                             "a finite non-zero vector",
-                        ));
+                        )
+                        .into());
                     }
                 }
                 Joint::Rigid { angle, .. } => {
-                    finite(format!("{}.joint.angle", s.name), *angle)?;
+                    require_finite(format_args!("{}.joint.angle", s.name), *angle)?;
                 }
                 _ => {}
             }
@@ -156,22 +151,24 @@ impl Tree {
                 ("initial_speed", &s.initial_speed),
             ] {
                 if v.len() > dofs {
-                    return Err(ModelError::invalid(
+                    return Err(InvalidParameter::new(
                         format!("{}.{field}", s.name),
                         v.len() as f64,
                         "at most one value per joint coordinate",
-                    ));
+                    )
+                    .into());
                 }
                 for (k, x) in v.iter().enumerate() {
-                    finite(format!("{}.{field}[{k}]", s.name), *x)?;
+                    require_finite(format_args!("{}.{field}[{k}]", s.name), *x)?;
                 }
             }
             if s.motion.len() > dofs {
-                return Err(ModelError::invalid(
+                return Err(InvalidParameter::new(
                     format!("{}.motion", s.name),
                     s.motion.len() as f64,
                     "at most one motion per joint coordinate",
-                ));
+                )
+                .into());
             }
             for (k, m) in s.motion.iter().enumerate() {
                 match m {
@@ -477,10 +474,11 @@ impl Tree {
             .bodies
             .iter()
             .find(|b| b.first_dof <= k && k < b.first_dof + b.joint.dofs());
-        Err(ModelError::invalid(
+        Err(InvalidParameter::new(
             format!("{}.inertia", body.map(|b| b.name.as_str()).unwrap_or("?")),
             0.0,
             "such that every free joint coordinate has mass or inertia",
-        ))
+        )
+        .into())
     }
 }

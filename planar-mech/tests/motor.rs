@@ -1,6 +1,7 @@
 //! The motor's first-order lag and the auxiliary states of elements.
 
 use approx::assert_relative_eq;
+use gear_core::InvalidParameter;
 use planar_mech::{
     simulate, BodySpec, ModelBuilder, ModelError, Motor, Signal, SimulationOptions, HOUSING,
 };
@@ -60,7 +61,7 @@ fn bad_time_constant() {
         0.0,
     ));
     match m.build().unwrap_err() {
-        ModelError::InvalidParameter { field, value, .. } => {
+        ModelError::InvalidParameter(InvalidParameter { field, value, .. }) => {
             assert_eq!((field.as_str(), value), ("motor.time_constant", 0.0))
         }
         e => panic!("{e}"),

@@ -2,6 +2,7 @@
 //! conserves energy, linear and angular momentum; a damped one carries a hanging body's
 //! weight at the static deflection m g / c.
 
+use gear_core::InvalidParameter;
 use planar_mech::{
     simulate, BodySpec, Joint, ModelBuilder, ModelError, PlanarSpringDamper, Run,
     SimulationOptions, HOUSING,
@@ -124,7 +125,7 @@ fn a_negative_stiffness_is_rejected_by_name() {
     ));
     let err = m.build().unwrap_err();
     assert!(
-        matches!(&err, ModelError::InvalidParameter { field, value, .. } if field == "mount.stiffness_y" && *value == -1.0),
+        matches!(&err, ModelError::InvalidParameter(InvalidParameter { field, value, .. }) if field == "mount.stiffness_y" && *value == -1.0),
         "{err}"
     );
 }

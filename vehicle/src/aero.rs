@@ -1,9 +1,9 @@
 //! Aerodynamic drag of the vehicle body.
 
+use gear_core::require_non_negative;
 use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
-use crate::check::non_negative;
 use crate::error::VehicleError;
 
 /// Quadratic air drag F = −½ ρ c_d A |v| v (N) at the centre of gravity, opposing the body's
@@ -56,9 +56,16 @@ impl AeroDrag {
 
     /// Checks every value (finite, ≥ 0); fields prefixed with `prefix.`.
     pub fn validate(&self, prefix: &str) -> Result<(), VehicleError> {
-        non_negative(&format!("{prefix}.drag_coefficient"), self.drag_coefficient)?;
-        non_negative(&format!("{prefix}.frontal_area"), self.frontal_area)?;
-        non_negative(&format!("{prefix}.air_density"), self.air_density)?;
-        non_negative(&format!("{prefix}.pressure_height"), self.pressure_height)
+        require_non_negative(
+            format_args!("{prefix}.drag_coefficient"),
+            self.drag_coefficient,
+        )?;
+        require_non_negative(format_args!("{prefix}.frontal_area"), self.frontal_area)?;
+        require_non_negative(format_args!("{prefix}.air_density"), self.air_density)?;
+        require_non_negative(
+            format_args!("{prefix}.pressure_height"),
+            self.pressure_height,
+        )?;
+        Ok(())
     }
 }

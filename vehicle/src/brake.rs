@@ -1,12 +1,11 @@
 //! A friction brake on a wheel, regularised at standstill.
 
+use gear_core::require_positive;
 use nalgebra::Vector2;
 use planar_mech::{
     Anchor, BodyTable, ChannelSpec, ElementContext, ElementError, ForceElement, Loads, ModelError,
     Signal,
 };
-
-use crate::check::positive;
 
 /// Brake torque τ = −T(t) ω / √(ω² + ω₀²) on a spin shaft (N·m), reacted by the housing: the
 /// Coulomb brake torque T(t) ≥ 0 (negative values count as zero) opposing the wheel speed ω
@@ -52,7 +51,7 @@ impl ForceElement for WheelBrake {
 
     fn bind(&mut self, bodies: &BodyTable) -> Result<(), ModelError> {
         self.torque.validate(&format!("{}.torque", self.name))?;
-        positive(
+        require_positive(
             &format!("{}.smoothing_speed", self.name),
             self.smoothing_speed,
         )?;

@@ -1,13 +1,13 @@
 //! The chassis element: sprung mass with suspension, four wheel–road contacts whose normal
 //! loads are the suspension forces, aerodynamic drag and rolling resistance.
 
+use gear_core::{require_finite, require_non_negative, require_positive};
 use nalgebra::Vector2;
 use planar_mech::{
     Anchor, BodyTable, ChannelSpec, ElementContext, ElementError, ForceElement, Loads, ModelError,
 };
 
 use crate::aero::AeroDrag;
-use crate::check::{finite, positive};
 use crate::contact::{evaluate, ContactState};
 use crate::error::VehicleError;
 use crate::rolling_resistance::RollingResistance;
@@ -134,26 +134,26 @@ impl Chassis {
 
     fn check(&self) -> Result<(), VehicleError> {
         let n = &self.name;
-        positive(&format!("{n}.radius"), self.radius)?;
+        require_positive(format_args!("{n}.radius"), self.radius)?;
         self.law
             .validate()
             .map_err(|e| e.prefixed(&format!("{n}.law")))?;
         let s = &self.sprung;
-        positive(&format!("{n}.mass"), s.mass)?;
-        positive(&format!("{n}.roll_inertia"), s.roll_inertia)?;
-        positive(&format!("{n}.pitch_inertia"), s.pitch_inertia)?;
-        finite(&format!("{n}.cog_height"), s.cog_height)?;
+        require_positive(format_args!("{n}.mass"), s.mass)?;
+        require_positive(format_args!("{n}.roll_inertia"), s.roll_inertia)?;
+        require_positive(format_args!("{n}.pitch_inertia"), s.pitch_inertia)?;
+        require_finite(format_args!("{n}.cog_height"), s.cog_height)?;
         for (c, name) in s.corners.iter().zip(CORNERS) {
-            finite(&format!("{n}.{name}.x"), c.x)?;
-            finite(&format!("{n}.{name}.y"), c.y)?;
-            positive(&format!("{n}.{name}.rate"), c.rate)?;
-            crate::check::non_negative(&format!("{n}.{name}.damping"), c.damping)?;
-            crate::check::non_negative(&format!("{n}.{name}.static_load"), c.static_load)?;
+            require_finite(format_args!("{n}.{name}.x"), c.x)?;
+            require_finite(format_args!("{n}.{name}.y"), c.y)?;
+            require_positive(format_args!("{n}.{name}.rate"), c.rate)?;
+            require_non_negative(format_args!("{n}.{name}.damping"), c.damping)?;
+            require_non_negative(format_args!("{n}.{name}.static_load"), c.static_load)?;
         }
         self.aero.validate(&format!("{n}.aero"))?;
         self.rolling.validate(&format!("{n}.rolling_resistance"))?;
         for (v, field) in self.initial.iter().zip(["heave", "roll", "pitch"]) {
-            finite(&format!("{n}.initial_{field}"), *v)?;
+            require_finite(format_args!("{n}.initial_{field}"), *v)?;
         }
         Ok(())
     }

@@ -1,12 +1,12 @@
 //! An open (ideal) differential as a stiff elastic coupling.
 
+use gear_core::{require_non_negative, require_positive};
 use nalgebra::Vector2;
 use planar_mech::{
     Anchor, BodyTable, ChannelSpec, ElementContext, ElementError, ForceElement, Loads, ModelError,
 };
 use serde::{Deserialize, Serialize};
 
-use crate::check::{non_negative, positive};
 use crate::error::VehicleError;
 
 /// Open differential between a ring (input) shaft and two side shafts, as a stiff elastic
@@ -57,9 +57,10 @@ impl Default for DifferentialParameters {
 impl DifferentialParameters {
     /// Checks c, d ≥ 0 and the ring inertia > 0; fields prefixed with `prefix.`.
     pub fn validate(&self, prefix: &str) -> Result<(), VehicleError> {
-        non_negative(&format!("{prefix}.stiffness"), self.stiffness)?;
-        non_negative(&format!("{prefix}.damping"), self.damping)?;
-        positive(&format!("{prefix}.ring_inertia"), self.ring_inertia)
+        require_non_negative(format_args!("{prefix}.stiffness"), self.stiffness)?;
+        require_non_negative(format_args!("{prefix}.damping"), self.damping)?;
+        require_positive(format_args!("{prefix}.ring_inertia"), self.ring_inertia)?;
+        Ok(())
     }
 }
 
@@ -104,8 +105,8 @@ impl ForceElement for Differential {
     }
 
     fn bind(&mut self, bodies: &BodyTable) -> Result<(), ModelError> {
-        non_negative(&format!("{}.stiffness", self.name), self.stiffness)?;
-        non_negative(&format!("{}.damping", self.name), self.damping)?;
+        require_non_negative(format_args!("{}.stiffness", self.name), self.stiffness)?;
+        require_non_negative(format_args!("{}.damping", self.name), self.damping)?;
         for (a, b) in self.anchors.iter_mut().zip(&self.bodies) {
             *a = bodies.resolve(&self.name, b)?;
         }

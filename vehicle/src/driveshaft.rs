@@ -1,9 +1,9 @@
 //! Driveshafts: torsional spring-dampers between the drive outputs and the wheels.
 
+use gear_core::require_non_negative;
 use planar_mech::RotationalSpringDamper;
 use serde::{Deserialize, Serialize};
 
-use crate::check::non_negative;
 use crate::error::VehicleError;
 
 /// A driveshaft's torsion: τ = c (φ_drive − φ_wheel) + d (ω_drive − ω_wheel) drives the wheel
@@ -42,8 +42,9 @@ impl Driveshaft {
 
     /// Checks c, d ≥ 0; fields prefixed with `prefix.`.
     pub fn validate(&self, prefix: &str) -> Result<(), VehicleError> {
-        non_negative(&format!("{prefix}.stiffness"), self.stiffness)?;
-        non_negative(&format!("{prefix}.damping"), self.damping)
+        require_non_negative(format_args!("{prefix}.stiffness"), self.stiffness)?;
+        require_non_negative(format_args!("{prefix}.damping"), self.damping)?;
+        Ok(())
     }
 }
 

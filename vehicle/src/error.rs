@@ -1,5 +1,6 @@
 //! Errors of vehicle parameters and assembly.
 
+use gear_core::InvalidParameter;
 use planar_mech::ModelError;
 use thiserror::Error;
 
@@ -7,42 +8,18 @@ use thiserror::Error;
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum VehicleError {
     /// A numeric parameter is outside its admissible range (or NaN).
-    #[error("invalid parameter `{field}` = {}: must be {requirement}", gear_core::Number(*.value))]
-    InvalidParameter {
-        /// Dotted name of the parameter, e.g. `vehicle.mass` or `tyre.mu_slide`.
-        field: String,
-        /// The offending value.
-        value: f64,
-        /// What the value must satisfy.
-        requirement: &'static str,
-    },
+    #[error(transparent)]
+    InvalidParameter(#[from] InvalidParameter),
     /// The model assembled from the vehicle could not be built.
     #[error(transparent)]
     Model(#[from] ModelError),
 }
 
 impl VehicleError {
-    /// Shorthand for [`VehicleError::InvalidParameter`].
-    pub fn invalid(field: impl Into<String>, value: f64, requirement: &'static str) -> Self {
-        VehicleError::InvalidParameter {
-            field: field.into(),
-            value,
-            requirement,
-        }
-    }
-
-    /// The same error with `prefix.` put before the field name.
+    /// The same error with `prefix.` put before an invalid parameter's field name.
     pub fn prefixed(self, prefix: &str) -> Self {
         match self {
-            VehicleError::InvalidParameter {
-                field,
-                value,
-                requirement,
-            } => VehicleError::InvalidParameter {
-                field: format!("{prefix}.{field}"),
-                value,
-                requirement,
-            },
+            VehicleError::InvalidParameter(p) => VehicleError::InvalidParameter(p.prefixed(prefix)),
             other => other,
         }
     }
@@ -51,15 +28,7 @@ impl VehicleError {
 impl From<VehicleError> for ModelError {
     fn from(e: VehicleError) -> Self {
         match e {
-            VehicleError::InvalidParameter {
-                field,
-                value,
-                requirement,
-            } => ModelError::InvalidParameter {
-                field,
-                value,
-                requirement,
-            },
+            VehicleError::InvalidParameter(p) => ModelError::InvalidParameter(p),
             VehicleError::Model(m) => m,
         }
     }

@@ -3,10 +3,11 @@
 //! The time signals are [`planar_mech::Signal`]s: constant, step, ramp, sine, piecewise-linear
 //! table and sums of these (`{"signal": "sum", "terms": [...]}`).
 
+use gear_core::require_finite;
 use planar_mech::Signal;
 use serde::{Deserialize, Serialize};
 
-use crate::check::{finite, signal as check_signal};
+use crate::check::signal as check_signal;
 use crate::error::VehicleError;
 use crate::steering::SteeringInput;
 
@@ -91,10 +92,11 @@ impl Maneuver {
         if let Some(b) = &self.brake {
             check_signal("maneuver.brake", b)?;
         }
-        finite("maneuver.initial_speed", self.initial_speed)?;
-        finite("maneuver.initial_steer", self.initial_steer)?;
-        finite("maneuver.initial_heave", self.initial_heave)?;
-        finite("maneuver.initial_roll", self.initial_roll)?;
-        finite("maneuver.initial_pitch", self.initial_pitch)
+        require_finite("maneuver.initial_speed", self.initial_speed)?;
+        require_finite("maneuver.initial_steer", self.initial_steer)?;
+        require_finite("maneuver.initial_heave", self.initial_heave)?;
+        require_finite("maneuver.initial_roll", self.initial_roll)?;
+        require_finite("maneuver.initial_pitch", self.initial_pitch)?;
+        Ok(())
     }
 }

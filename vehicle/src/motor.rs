@@ -1,9 +1,9 @@
 //! The drive motors: planar_mech's first-order-lag [`Motor`] with the vehicle's time constant.
 
+use gear_core::require_positive;
 use planar_mech::{Motor, Signal, HOUSING};
 use serde::{Deserialize, Serialize};
 
-use crate::check::positive;
 use crate::error::VehicleError;
 
 /// Motor settings of the vehicle: the air-gap torque follows its reference through a
@@ -28,7 +28,8 @@ impl Default for MotorParameters {
 impl MotorParameters {
     /// Checks T > 0; the field is prefixed with `prefix.`.
     pub fn validate(&self, prefix: &str) -> Result<(), VehicleError> {
-        positive(&format!("{prefix}.time_constant"), self.time_constant)
+        require_positive(format_args!("{prefix}.time_constant"), self.time_constant)?;
+        Ok(())
     }
 
     /// A motor `name` driving shaft `rotor` against the housing (the stator sits in the

@@ -1,9 +1,9 @@
 //! The vehicle's parameters with their documented defaults (docs/vehicle.md).
 
+use gear_core::{require_non_negative, require_positive, InvalidParameter};
 use serde::{Deserialize, Serialize};
 
 use crate::aero::AeroDrag;
-use crate::check::{non_negative, positive};
 use crate::differential::DifferentialParameters;
 use crate::driveshaft::Driveshaft;
 use crate::error::VehicleError;
@@ -115,17 +115,18 @@ impl VehicleParameters {
             ("wheel_inertia", self.wheel_inertia),
             ("drive_inertia", self.drive_inertia),
         ] {
-            positive(&format!("{p}.{field}"), v)?;
+            require_positive(format_args!("{p}.{field}"), v)?;
         }
         if self.cog_to_front_axle >= self.wheelbase {
-            return Err(VehicleError::invalid(
+            return Err(InvalidParameter::new(
                 format!("{p}.cog_to_front_axle"),
                 self.cog_to_front_axle,
                 "< wheelbase (the CoG between the axles)",
-            ));
+            )
+            .into());
         }
-        non_negative(&format!("{p}.cog_height"), self.cog_height)?;
-        non_negative(&format!("{p}.gravity"), self.gravity)?;
+        require_non_negative(format_args!("{p}.cog_height"), self.cog_height)?;
+        require_non_negative(format_args!("{p}.gravity"), self.gravity)?;
         self.suspension.validate(&format!("{p}.suspension"))?;
         self.tyre
             .validate()

@@ -1,8 +1,8 @@
 //! Rolling resistance of the tyres.
 
+use gear_core::{require_non_negative, require_positive};
 use serde::{Deserialize, Serialize};
 
-use crate::check::{non_negative, positive};
 use crate::error::VehicleError;
 
 /// Rolling resistance F_rr = −c_rr F_N v_long / √(v_long² + v₀²) (N) at each hub, along the
@@ -34,7 +34,11 @@ impl RollingResistance {
 
     /// Checks c_rr ≥ 0 and v₀ > 0; fields prefixed with `prefix.`.
     pub fn validate(&self, prefix: &str) -> Result<(), VehicleError> {
-        non_negative(&format!("{prefix}.coefficient"), self.coefficient)?;
-        positive(&format!("{prefix}.smoothing_speed"), self.smoothing_speed)
+        require_non_negative(format_args!("{prefix}.coefficient"), self.coefficient)?;
+        require_positive(
+            format_args!("{prefix}.smoothing_speed"),
+            self.smoothing_speed,
+        )?;
+        Ok(())
     }
 }

@@ -1,9 +1,9 @@
 //! Front-wheel steering: geometry and dynamics of the free steering, and the steering input.
 
+use gear_core::{require_non_negative, require_positive};
 use planar_mech::Signal;
 use serde::{Deserialize, Serialize};
 
-use crate::check::non_negative;
 use crate::error::VehicleError;
 
 /// The steering of the front wheels: each wheel sits on a knuckle that turns about a vertical
@@ -45,14 +45,18 @@ impl Default for SteeringParameters {
 impl SteeringParameters {
     /// Checks every value (finite, ≥ 0; the inertia > 0); fields prefixed with `prefix.`.
     pub fn validate(&self, prefix: &str) -> Result<(), VehicleError> {
-        non_negative(&format!("{prefix}.trail"), self.trail)?;
-        crate::check::positive(&format!("{prefix}.inertia"), self.inertia)?;
-        non_negative(
+        require_non_negative(format_args!("{prefix}.trail"), self.trail)?;
+        require_positive(format_args!("{prefix}.inertia"), self.inertia)?;
+        require_non_negative(
             &format!("{prefix}.tie_rod_stiffness"),
             self.tie_rod_stiffness,
         )?;
-        non_negative(&format!("{prefix}.tie_rod_damping"), self.tie_rod_damping)?;
-        non_negative(&format!("{prefix}.damping"), self.damping)
+        require_non_negative(
+            format_args!("{prefix}.tie_rod_damping"),
+            self.tie_rod_damping,
+        )?;
+        require_non_negative(format_args!("{prefix}.damping"), self.damping)?;
+        Ok(())
     }
 }
 

@@ -1,8 +1,8 @@
 //! Suspension rates: one vertical spring-damper per corner, the same on both sides of an axle.
 
+use gear_core::{require_non_negative, require_positive};
 use serde::{Deserialize, Serialize};
 
-use crate::check::{non_negative, positive};
 use crate::error::VehicleError;
 
 /// Wheel rates and damping of the four suspension spring-dampers (per corner, at the wheel).
@@ -37,9 +37,10 @@ impl Default for Suspension {
 impl Suspension {
     /// Checks the rates (> 0) and damping (≥ 0); fields are prefixed with `prefix.`.
     pub fn validate(&self, prefix: &str) -> Result<(), VehicleError> {
-        positive(&format!("{prefix}.front_rate"), self.front_rate)?;
-        positive(&format!("{prefix}.rear_rate"), self.rear_rate)?;
-        non_negative(&format!("{prefix}.front_damping"), self.front_damping)?;
-        non_negative(&format!("{prefix}.rear_damping"), self.rear_damping)
+        require_positive(format_args!("{prefix}.front_rate"), self.front_rate)?;
+        require_positive(format_args!("{prefix}.rear_rate"), self.rear_rate)?;
+        require_non_negative(format_args!("{prefix}.front_damping"), self.front_damping)?;
+        require_non_negative(format_args!("{prefix}.rear_damping"), self.rear_damping)?;
+        Ok(())
     }
 }

@@ -1,12 +1,12 @@
 //! The wheel–road force element: one wheel with its own normal load (constant or a signal).
 
+use gear_core::{require_positive, InvalidParameter};
 use nalgebra::Vector2;
 use planar_mech::{
     Anchor, BodyTable, ChannelSpec, ElementContext, ElementError, ForceElement, Loads, ModelError,
     Signal,
 };
 
-use crate::check::positive;
 use crate::contact::{evaluate, ContactState};
 use crate::error::VehicleError;
 use crate::tyre::TyreLaw;
@@ -82,15 +82,16 @@ impl WheelRoad {
     }
 
     fn check(&self) -> Result<(), VehicleError> {
-        positive(&format!("{}.radius", self.name), self.radius)?;
+        require_positive(format_args!("{}.radius", self.name), self.radius)?;
         let d = Vector2::new(self.direction[0], self.direction[1]);
         let n = d.norm();
         if !(n.is_finite() && n > 0.0) {
-            return Err(VehicleError::invalid(
+            return Err(InvalidParameter::new(
                 format!("{}.rolling_direction", self.name),
                 n,
                 "a finite non-zero vector",
-            ));
+            )
+            .into());
         }
         self.law
             .validate()

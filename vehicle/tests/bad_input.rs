@@ -1,5 +1,6 @@
 //! Bad input gives a typed error naming the field and the value; never a panic.
 
+use gear_core::InvalidParameter;
 use planar_mech::{BodySpec, Joint, ModelBuilder, ModelError, Signal, HOUSING};
 use vehicle::{
     DryFriction, MagicFormula, Maneuver, SlipBased, SteeringInput, TyreLaw, Vehicle, VehicleError,
@@ -15,9 +16,9 @@ fn error_of(change: impl FnOnce(&mut VehicleParameters, &mut Maneuver)) -> Vehic
 
 fn assert_names(e: &VehicleError, field: &str, value: f64) {
     match e {
-        VehicleError::InvalidParameter {
+        VehicleError::InvalidParameter(InvalidParameter {
             field: f, value: v, ..
-        } => {
+        }) => {
             assert_eq!(f, field, "{e}");
             assert!(v == &value || (v.is_nan() && value.is_nan()), "{e}");
         }
@@ -129,11 +130,7 @@ fn a_wheel_element_names_its_bad_fields() {
     let e = build(0.0, 100.0, Box::<DryFriction>::default());
     assert_eq!(
         e,
-        ModelError::InvalidParameter {
-            field: "wheel.radius".into(),
-            value: 0.0,
-            requirement: "finite and > 0"
-        }
+        ModelError::InvalidParameter(InvalidParameter::new("wheel.radius", 0.0, "finite and > 0"))
     );
     let e = build(0.3, f64::NAN, Box::<DryFriction>::default()).to_string();
     assert!(

@@ -60,7 +60,9 @@
 #![deny(missing_docs)]
 
 use gear_core::catalogue::FrictionLawEntry;
-use gear_core::{require_non_negative, require_positive, FrictionLaw, GearError, MeshState};
+use gear_core::{
+    require, require_non_negative, require_positive, FrictionLaw, GearError, MeshState,
+};
 use gear_friction::MeshLosses;
 use serde::{Deserialize, Serialize};
 
@@ -142,13 +144,8 @@ impl FrictionLaw for Stribeck {
 
     fn validate(&self) -> Result<(), GearError> {
         require_non_negative("mu_coulomb", self.mu_coulomb)?;
-        if !(self.mu_static.is_finite() && self.mu_static >= self.mu_coulomb) {
-            return Err(GearError::InvalidParameter {
-                field: "mu_static".into(),
-                value: self.mu_static,
-                requirement: "finite and >= mu_coulomb",
-            });
-        }
+        let ok = self.mu_static.is_finite() && self.mu_static >= self.mu_coulomb;
+        require("mu_static", self.mu_static, ok, "finite and >= mu_coulomb")?;
         require_positive("stribeck_speed", self.stribeck_speed)?;
         Ok(())
     }
@@ -165,10 +162,13 @@ inventory::submit! {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use gear_core::InvalidParameter;
 
     fn invalid(law: Stribeck) -> (String, f64) {
         match law.validate() {
-            Err(GearError::InvalidParameter { field, value, .. }) => (field, value),
+            Err(GearError::InvalidParameter(InvalidParameter { field, value, .. })) => {
+                (field, value)
+            }
             other => panic!("expected an invalid parameter, got {other:?}"),
         }
     }

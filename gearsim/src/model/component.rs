@@ -162,15 +162,13 @@ fn merge(base: &mut Value, patch: &Value) {
 /// mesh under the configuration at `config`, anything else at the component.
 fn tvd_error(at: &FieldPath, config: &FieldPath, e: TvdError) -> ElementError {
     let field = match &e {
-        TvdError::InvalidParameter { field, .. } => dotted(at, field),
+        TvdError::InvalidParameter(p) => dotted(at, &p.field),
         TvdError::UnknownMesh { field, name, .. } => {
             let kind = field.split('.').next().unwrap_or("forcing");
             config.key(kind).key(name)
         }
-        TvdError::Model(ModelError::InvalidParameter { field, .. })
-            if field.starts_with("vehicle.") =>
-        {
-            vehicle_field("vehicle", field)
+        TvdError::Model(ModelError::InvalidParameter(p)) if p.field.starts_with("vehicle.") => {
+            vehicle_field("vehicle", &p.field)
         }
         _ => FieldPath::root(),
     };
@@ -188,7 +186,7 @@ fn dotted(at: &FieldPath, field: &str) -> FieldPath {
 /// the component keeps them in), `maneuver.…` fields under `maneuver`.
 fn vehicle_error(parameters: &str, e: VehicleError) -> ElementError {
     let field = match &e {
-        VehicleError::InvalidParameter { field, .. } => vehicle_field(parameters, field),
+        VehicleError::InvalidParameter(p) => vehicle_field(parameters, &p.field),
         _ => FieldPath::root(),
     };
     ElementError {

@@ -160,7 +160,7 @@ impl LoadedModel {
     /// A planar-mech build error, placed at the body or element it names.
     fn model_error(&self, e: &ModelError) -> GearsimError {
         let owner = match e {
-            ModelError::InvalidParameter { field, .. } => field.as_str(),
+            ModelError::InvalidParameter(p) => p.field.as_str(),
             ModelError::DuplicateBody(name) => name.as_str(),
             ModelError::UnknownBody { owner, .. } => owner.as_str(),
             ModelError::Cycle(bodies) => bodies.first().map_or("", String::as_str),

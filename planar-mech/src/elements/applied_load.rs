@@ -5,6 +5,8 @@ use std::fmt::Debug;
 
 use nalgebra::Vector2;
 
+use gear_core::InvalidParameter;
+
 use super::{ChannelSpec, ElementContext, ForceElement, Loads};
 use crate::error::{ElementError, ModelError};
 use crate::signal::Signal;
@@ -69,11 +71,12 @@ impl LoadKind for ForceLoad {
     fn check(&mut self, name: &str) -> Result<(), ModelError> {
         let n = self.direction.norm();
         if !(n.is_finite() && n > 0.0) {
-            return Err(ModelError::invalid(
+            return Err(InvalidParameter::new(
                 format!("{name}.direction"),
                 n,
                 "a finite non-zero vector",
-            ));
+            )
+            .into());
         }
         self.direction /= n;
         Ok(())

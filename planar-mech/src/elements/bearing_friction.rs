@@ -1,5 +1,7 @@
 //! Bearing friction with stiction (MSL `Rotational.Components.BearingFriction`).
 
+use gear_core::{require, require_non_negative, require_positive, Dotted};
+
 use super::flanges::Flanges;
 use super::stick_slip::{SlipState, StickSlip};
 use super::{ChannelSpec, ElementContext, ForceElement, Loads};
@@ -80,38 +82,22 @@ impl ForceElement for BearingFriction {
 
     fn bind(&mut self, bodies: &BodyTable) -> Result<(), ModelError> {
         let name = self.flanges.name();
-        if self.table.is_empty() {
-            return Err(ModelError::invalid(
-                format!("{name}.table"),
-                0.0,
-                "at least one row",
-            ));
-        }
+        let rows = self.table.len() as f64;
+        require(Dotted(name, "table"), 0.0, rows > 0.0, "at least one row")?;
         for (i, r) in self.table.iter().enumerate() {
             let increasing = i == 0 || r[0] > self.table[i - 1][0];
-            if !(r[0].is_finite() && r[0] >= 0.0 && increasing) {
-                return Err(ModelError::invalid(
-                    format!("{name}.table[{i}].w"),
-                    r[0],
-                    "finite, >= 0, strictly increasing",
-                ));
-            }
-            if !(r[1].is_finite() && r[1] >= 0.0) {
-                return Err(ModelError::invalid(
-                    format!("{name}.table[{i}].tau"),
-                    r[1],
-                    "finite and >= 0",
-                ));
-            }
+            require(
+                format_args!("{name}.table[{i}].w"),
+                r[0],
+                r[0].is_finite() && r[0] >= 0.0 && increasing,
+                "finite, >= 0, strictly increasing",
+            )?;
+            require_non_negative(format_args!("{name}.table[{i}].tau"), r[1])?;
         }
-        if !(self.peak.is_finite() && self.peak >= 1.0) {
-            return Err(ModelError::invalid(
-                format!("{name}.peak"),
-                self.peak,
-                "finite and >= 1",
-            ));
-        }
-        ModelError::require_positive(name, "speed_threshold", self.speed_threshold)?;
+        let peak = self.peak;
+        let ok = peak.is_finite() && peak >= 1.0;
+        require(Dotted(name, "peak"), peak, ok, "finite and >= 1")?;
+        require_positive(Dotted(name, "speed_threshold"), self.speed_threshold)?;
         self.flanges.bind(bodies)
     }
 

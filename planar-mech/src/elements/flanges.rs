@@ -2,6 +2,7 @@
 //! `PartialCompliant` leave a spring-damper its law): its name, its two bodies, their anchors,
 //! the relative rotation and the equal and opposite torque.
 
+use gear_core::{require_finite, Dotted};
 use nalgebra::Vector2;
 
 use super::{ChannelSpec, ElementContext, Loads};
@@ -41,7 +42,7 @@ impl Flanges {
 
     /// Checks φ_0 and resolves the bodies.
     pub fn bind(&mut self, bodies: &BodyTable) -> Result<(), ModelError> {
-        ModelError::require_finite(&self.name, "rest_angle", self.rest_angle)?;
+        require_finite(Dotted(&self.name, "rest_angle"), self.rest_angle)?;
         self.anchors = bodies.resolve_pair(&self.name, &self.bodies)?;
         Ok(())
     }

@@ -1,8 +1,8 @@
 //! The gear contact as a force element between two wheel bodies.
 
 use gear_core::{
-    FlankMode, ForcingError, FrictionLaw, FrictionMode, GearContact, MeshEvaluation, MeshModes,
-    StiffnessLaw,
+    require_positive, Dotted, FlankMode, ForcingError, FrictionLaw, FrictionMode, GearContact,
+    MeshEvaluation, MeshModes, StiffnessLaw,
 };
 
 use super::stick_slip::{SlipState, StickSlip};
@@ -216,8 +216,8 @@ where
 
     fn bind(&mut self, bodies: &BodyTable) -> Result<(), ModelError> {
         self.contact.validate().map_err(|e| self.gear_error(e))?;
-        ModelError::require_positive(&self.name, "load_threshold", self.load_threshold)?;
-        ModelError::require_positive(&self.name, "speed_threshold", self.speed_threshold)?;
+        require_positive(Dotted(&self.name, "load_threshold"), self.load_threshold)?;
+        require_positive(Dotted(&self.name, "speed_threshold"), self.speed_threshold)?;
         self.anchors = bodies.resolve_pair(&self.name, &self.wheels)?;
         Ok(())
     }

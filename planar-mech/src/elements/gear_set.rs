@@ -2,6 +2,8 @@
 
 use std::collections::HashMap;
 
+use gear_core::{require_positive, Dotted};
+
 use super::gear_mesh::Delegated;
 use super::stick_slip::{SlipState, StickSlip};
 use super::{ChannelSpec, ElementContext, ForceElement, Loads};
@@ -163,7 +165,7 @@ impl ForceElement for GearSet {
                 reason: "a gear set needs at least one mesh".into(),
             });
         }
-        ModelError::require_positive(&self.name, "speed_threshold", self.speed_threshold)?;
+        require_positive(Dotted(&self.name, "speed_threshold"), self.speed_threshold)?;
         self.meshes.iter_mut().try_for_each(|m| m.bind(bodies))?;
         self.ratios = self.rolling_ratios()?;
         Ok(())

@@ -1,5 +1,7 @@
 //! An electric motor as a torque actuator with a first-order lag.
 
+use gear_core::{require_finite, require_positive, Dotted};
+
 use super::flanges::Flanges;
 use super::{ChannelSpec, ElementContext, ForceElement, Loads};
 use crate::error::{ElementError, ModelError};
@@ -63,8 +65,8 @@ impl ForceElement for Motor {
     fn bind(&mut self, bodies: &BodyTable) -> Result<(), ModelError> {
         let name = self.flanges.name();
         self.reference.validate(&format!("{name}.reference"))?;
-        ModelError::require_positive(name, "time_constant", self.time_constant)?;
-        ModelError::require_finite(name, "initial_torque", self.initial_torque)?;
+        require_positive(Dotted(name, "time_constant"), self.time_constant)?;
+        require_finite(Dotted(name, "initial_torque"), self.initial_torque)?;
         self.flanges.bind(bodies)
     }
 

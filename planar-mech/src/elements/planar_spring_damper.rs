@@ -1,6 +1,7 @@
 //! Planar spring-damper (a bushing) between points of two bodies: x, y and φ, each with its
 //! own stiffness and damping, in the first body's frame.
 
+use gear_core::{require_finite, require_non_negative, Dotted};
 use nalgebra::{Rotation2, Vector2};
 
 use super::{ChannelSpec, ElementContext, ForceElement, Loads};
@@ -90,25 +91,17 @@ impl ForceElement for PlanarSpringDamper {
 
     fn bind(&mut self, bodies: &BodyTable) -> Result<(), ModelError> {
         for (i, axis) in ["x", "y", "phi"].iter().enumerate() {
-            ModelError::require_non_negative(
-                &self.name,
-                &format!("stiffness_{axis}"),
+            require_non_negative(
+                format_args!("{}.stiffness_{axis}", self.name),
                 self.stiffness[i],
             )?;
-            ModelError::require_non_negative(
-                &self.name,
-                &format!("damping_{axis}"),
+            require_non_negative(
+                format_args!("{}.damping_{axis}", self.name),
                 self.damping[i],
             )?;
         }
         for (axis, v) in ["rest_x", "rest_y", "rest_phi"].iter().zip(self.rest) {
-            if !v.is_finite() {
-                return Err(ModelError::InvalidParameter {
-                    field: format!("{}.{axis}", self.name),
-                    value: v,
-                    requirement: "finite",
-                });
-            }
+            require_finite(Dotted(&self.name, axis), v)?;
         }
         self.anchors = bodies.resolve_pair(&self.name, &self.bodies)?;
         Ok(())

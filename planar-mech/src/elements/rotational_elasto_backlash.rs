@@ -6,7 +6,7 @@ use super::{ChannelSpec, ElementContext, ForceElement, Loads};
 use crate::error::{ElementError, ModelError};
 use crate::tree::BodyTable;
 use gear_core::backlash::{self, FlankMode};
-use gear_core::StiffnessParts;
+use gear_core::{require_non_negative, Dotted, StiffnessParts};
 
 /// Torsional coupling with a total backlash b between two rotating bodies (or a body and the
 /// housing), MSL `ElastoBacklash` semantics via [`gear_core::backlash`]: with
@@ -70,7 +70,7 @@ impl ForceElement for RotationalElastoBacklash {
             ("damping", self.damping),
             ("backlash", self.backlash),
         ] {
-            ModelError::require_non_negative(self.flanges.name(), field, v)?;
+            require_non_negative(Dotted(self.flanges.name(), field), v)?;
         }
         self.flanges.bind(bodies)
     }

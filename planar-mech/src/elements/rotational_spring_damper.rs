@@ -1,5 +1,7 @@
 //! Rotational spring-damper between two rotating bodies (or a body and the housing).
 
+use gear_core::{require_non_negative, Dotted};
+
 use super::flanges::Flanges;
 use super::{ChannelSpec, ElementContext, ForceElement, Loads};
 use crate::error::{ElementError, ModelError};
@@ -45,7 +47,7 @@ impl ForceElement for RotationalSpringDamper {
 
     fn bind(&mut self, bodies: &BodyTable) -> Result<(), ModelError> {
         for (field, v) in [("stiffness", self.stiffness), ("damping", self.damping)] {
-            ModelError::require_non_negative(self.flanges.name(), field, v)?;
+            require_non_negative(Dotted(self.flanges.name(), field), v)?;
         }
         self.flanges.bind(bodies)
     }

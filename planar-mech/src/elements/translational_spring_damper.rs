@@ -1,5 +1,6 @@
 //! Translational spring-damper between points of two bodies (or a body and the housing).
 
+use gear_core::{require_non_negative, Dotted};
 use nalgebra::Vector2;
 
 use super::{ChannelSpec, ElementContext, ForceElement, Loads};
@@ -68,7 +69,7 @@ impl ForceElement for TranslationalSpringDamper {
             ("damping", self.damping),
             ("rest_length", self.rest_length),
         ] {
-            ModelError::require_non_negative(&self.name, field, v)?;
+            require_non_negative(Dotted(&self.name, field), v)?;
         }
         self.anchors = bodies.resolve_pair(&self.name, &self.bodies)?;
         Ok(())

@@ -1,6 +1,6 @@
 //! Errors of the torque vectoring drive's parameters.
 
-use gear_core::GearError;
+use gear_core::{GearError, InvalidParameter};
 use planar_mech::ModelError;
 use thiserror::Error;
 
@@ -8,15 +8,8 @@ use thiserror::Error;
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum TvdError {
     /// A numeric parameter is outside its range (or NaN).
-    #[error("invalid parameter `{field}` = {}: must be {requirement}", gear_core::Number(*.value))]
-    InvalidParameter {
-        /// Dotted field name, e.g. `ravigneaux.face_width`.
-        field: String,
-        /// The offending value.
-        value: f64,
-        /// What it must satisfy.
-        requirement: &'static str,
-    },
+    #[error(transparent)]
+    InvalidParameter(#[from] InvalidParameter),
     /// A planet's teeth do not fit between its sun and ring (centre distances differ), or
     /// neighbouring planets overlap.
     #[error("{unit}: planet `{field}` does not fit: {detail}")]
@@ -75,15 +68,6 @@ pub enum TvdError {
 }
 
 impl TvdError {
-    /// Shorthand for [`TvdError::InvalidParameter`].
-    pub fn invalid(field: impl Into<String>, value: f64, requirement: &'static str) -> Self {
-        TvdError::InvalidParameter {
-            field: field.into(),
-            value,
-            requirement,
-        }
-    }
-
     /// Wraps a gear error with the field it belongs to.
     pub fn gear(field: &str) -> impl FnOnce(GearError) -> TvdError + '_ {
         move |source| TvdError::Gear {

@@ -28,6 +28,7 @@ pub use parameters::{
     SuperimposingParameters, TvdParameters,
 };
 
+use gear_core::InvalidParameter;
 use planar_mech::ModelBuilder;
 
 // The shipped data files name friction and stiffness laws: keep their crates linked wherever
@@ -63,11 +64,7 @@ pub fn add_tvd(
 ) -> Result<TvdPorts, TvdError> {
     parameters.validate()?;
     if !(config.backlash.is_finite() && config.backlash >= 0.0) {
-        return Err(TvdError::invalid(
-            "backlash",
-            config.backlash,
-            "finite and >= 0",
-        ));
+        return Err(InvalidParameter::new("backlash", config.backlash, "finite and >= 0").into());
     }
     let mut asm = Assembly {
         builder,

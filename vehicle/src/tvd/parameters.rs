@@ -1,6 +1,8 @@
 //! Teeth, modules, face widths and inertias of the three units (the parameter file).
 
-use gear_core::{PairGeometry, WheelParameters};
+use gear_core::{
+    require_non_negative, require_positive, InvalidParameter, PairGeometry, WheelParameters,
+};
 use serde::{Deserialize, Serialize};
 
 use super::error::TvdError;
@@ -150,42 +152,36 @@ impl TvdParameters {
 
     /// Checks numbers, planet fit, neighbouring planets and the assembly condition.
     pub fn validate(&self) -> Result<(), TvdError> {
-        let positive = |field: &str, v: f64| {
-            if v.is_finite() && v > 0.0 {
-                Ok(())
-            } else {
-                Err(TvdError::invalid(field, v, "finite and > 0"))
-            }
-        };
         for (unit, g) in [
             ("spur_train", &self.spur_train.gears),
             ("ravigneaux", &self.ravigneaux.gears),
             ("superimposing", &self.superimposing.gears),
         ] {
-            positive(&format!("{unit}.gears.module"), g.module)?;
-            positive(&format!("{unit}.gears.pressure_angle"), g.pressure_angle)?;
-            positive(&format!("{unit}.gears.face_width"), g.face_width)?;
+            require_positive(format_args!("{unit}.gears.module"), g.module)?;
+            require_positive(
+                format_args!("{unit}.gears.pressure_angle"),
+                g.pressure_angle,
+            )?;
+            require_positive(format_args!("{unit}.gears.face_width"), g.face_width)?;
         }
-        positive("spur_train.motor_inertia", self.spur_train.motor_inertia)?;
-        positive(
+        require_positive("spur_train.motor_inertia", self.spur_train.motor_inertia)?;
+        require_positive(
             "superimposing.motor_inertia",
             self.superimposing.motor_inertia,
         )?;
-        positive("density", self.density)?;
+        require_positive("density", self.density)?;
         for (field, [m, j]) in [
             ("ravigneaux.carrier", self.ravigneaux.carrier),
             ("superimposing.carrier", self.superimposing.carrier),
         ] {
-            positive(&format!("{field}[0]"), m)?;
-            positive(&format!("{field}[1]"), j)?;
+            require_positive(format_args!("{field}[0]"), m)?;
+            require_positive(format_args!("{field}[1]"), j)?;
         }
         for (field, v) in [
             ("coupling.stiffness", self.coupling.stiffness),
             ("coupling.damping", self.coupling.damping),
         ] {
-            if !(v.is_finite() && v >= 0.0) {
-                return Err(TvdError::invalid(field, v, "finite and >= 0"));
-            }
+            require_non_negative(field, v)?;
         }
         let r = &self.ravigneaux;
         fits(
@@ -283,11 +279,7 @@ fn fits(
 /// Equally spaced planets assemble when (z_R + z_S)/n is an integer.
 fn assembles(unit: &'static str, planets: u32, teeth_sum: u32) -> Result<(), TvdError> {
     if planets == 0 {
-        return Err(TvdError::invalid(
-            format!("{unit}.planet_sets"),
-            0.0,
-            "at least 1",
-        ));
+        return Err(InvalidParameter::new(format!("{unit}.planet_sets"), 0.0, "at least 1").into());
     }
     if teeth_sum % planets == 0 {
         Ok(())

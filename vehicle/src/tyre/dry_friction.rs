@@ -1,11 +1,11 @@
 //! PlanarMechanics `DryFrictionWheelJoint`: the triple-S curve at constant velocities.
 
+use gear_core::{require_positive, InvalidParameter};
 use serde::{Deserialize, Serialize};
 
 use super::triple_s::{check_friction, slip_force};
 use super::{TyreForce, TyreInput, TyreLaw};
 use crate::catalogue::TyreLawEntry;
-use crate::check::positive;
 use crate::error::VehicleError;
 
 /// Dry friction of a stiff wheel without a tyre (PlanarMechanics
@@ -80,14 +80,10 @@ impl TyreLaw for DryFriction {
 
     fn validate(&self) -> Result<(), VehicleError> {
         check_friction(self.mu_adhesion, self.mu_slide)?;
-        positive("v_adhesion", self.v_adhesion)?;
-        positive("v_slide", self.v_slide)?;
+        require_positive("v_adhesion", self.v_adhesion)?;
+        require_positive("v_slide", self.v_slide)?;
         if self.v_slide <= self.v_adhesion {
-            return Err(VehicleError::invalid(
-                "v_slide",
-                self.v_slide,
-                "> v_adhesion",
-            ));
+            return Err(InvalidParameter::new("v_slide", self.v_slide, "> v_adhesion").into());
         }
         Ok(())
     }

@@ -1,10 +1,10 @@
 //! Pacejka's Magic Formula with combined slip by the normalised slip vector.
 
+use gear_core::{require_finite, require_positive, InvalidParameter};
 use serde::{Deserialize, Serialize};
 
 use super::{TyreForce, TyreInput, TyreLaw};
 use crate::catalogue::TyreLawEntry;
-use crate::check::{finite, positive};
 use crate::error::VehicleError;
 
 /// One direction's Magic Formula shape: B (stiffness factor), C (shape factor), E (curvature).
@@ -38,22 +38,24 @@ impl MagicFormulaShape {
     }
 
     fn validate(&self, prefix: &str) -> Result<(), VehicleError> {
-        positive(&format!("{prefix}.stiffness"), self.stiffness)?;
-        positive(&format!("{prefix}.shape"), self.shape)?;
+        require_positive(format_args!("{prefix}.stiffness"), self.stiffness)?;
+        require_positive(format_args!("{prefix}.shape"), self.shape)?;
         if self.shape > 2.0 {
-            return Err(VehicleError::invalid(
+            return Err(InvalidParameter::new(
                 format!("{prefix}.shape"),
                 self.shape,
                 "<= 2 (the force must not reverse)",
-            ));
+            )
+            .into());
         }
-        finite(&format!("{prefix}.curvature"), self.curvature)?;
+        require_finite(format_args!("{prefix}.curvature"), self.curvature)?;
         if self.curvature > 1.0 {
-            return Err(VehicleError::invalid(
+            return Err(InvalidParameter::new(
                 format!("{prefix}.curvature"),
                 self.curvature,
                 "<= 1 (the force must not reverse)",
-            ));
+            )
+            .into());
         }
         Ok(())
     }
@@ -120,8 +122,8 @@ impl TyreLaw for MagicFormula {
     }
 
     fn validate(&self) -> Result<(), VehicleError> {
-        positive("peak", self.peak)?;
-        positive("min_speed", self.min_speed)?;
+        require_positive("peak", self.peak)?;
+        require_positive("min_speed", self.min_speed)?;
         self.longitudinal.validate("longitudinal")?;
         self.lateral.validate("lateral")
     }

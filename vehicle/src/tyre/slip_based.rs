@@ -1,12 +1,12 @@
 //! PlanarMechanics `SlipBasedWheelJoint`: the triple-S curve with velocities scaled by the
 //! rolling speed.
 
+use gear_core::{require_positive, InvalidParameter};
 use serde::{Deserialize, Serialize};
 
 use super::triple_s::{check_friction, slip_force};
 use super::{TyreForce, TyreInput, TyreLaw};
 use crate::catalogue::TyreLawEntry;
-use crate::check::positive;
 use crate::error::VehicleError;
 
 /// Slip-based friction of a rubber tyre (PlanarMechanics
@@ -91,23 +91,17 @@ impl TyreLaw for SlipBased {
 
     fn validate(&self) -> Result<(), VehicleError> {
         check_friction(self.mu_adhesion, self.mu_slide)?;
-        positive("s_adhesion", self.s_adhesion)?;
-        positive("s_slide", self.s_slide)?;
-        positive("v_adhesion_min", self.v_adhesion_min)?;
-        positive("v_slide_min", self.v_slide_min)?;
+        require_positive("s_adhesion", self.s_adhesion)?;
+        require_positive("s_slide", self.s_slide)?;
+        require_positive("v_adhesion_min", self.v_adhesion_min)?;
+        require_positive("v_slide_min", self.v_slide_min)?;
         if self.s_slide <= self.s_adhesion {
-            return Err(VehicleError::invalid(
-                "s_slide",
-                self.s_slide,
-                "> s_adhesion",
-            ));
+            return Err(InvalidParameter::new("s_slide", self.s_slide, "> s_adhesion").into());
         }
         if self.v_slide_min <= self.v_adhesion_min {
-            return Err(VehicleError::invalid(
-                "v_slide_min",
-                self.v_slide_min,
-                "> v_adhesion_min",
-            ));
+            return Err(
+                InvalidParameter::new("v_slide_min", self.v_slide_min, "> v_adhesion_min").into(),
+            );
         }
         Ok(())
     }

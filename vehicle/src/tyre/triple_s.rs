@@ -1,6 +1,8 @@
 //! The S-shaped transition and the point-symmetric triple-S friction curve of PlanarMechanics
 //! (`Utilities.Functions.limitBySform`, `limitByStriple` of PlanarMechanics 2.0).
 
+use gear_core::{require_non_negative, require_positive};
+
 /// S-shaped transition from (x₀, y₀) to (x₁, y₁): with ξ = (x − (x₀ + x₁)/2)·2/(x₁ − x₀),
 /// s = −½ξ³ + 3/2 ξ on [−1, 1] (±1 outside) and y = s (y₁ − y₀)/2 + (y₁ + y₀)/2. C¹, with
 /// zero slope at both ends. Requires x₀ ≠ x₁.
@@ -49,14 +51,15 @@ pub(crate) fn slip_force(
 
 /// Checks μ_A > 0, 0 ≤ μ_S ≤ μ_A (the curve peaks at adhesion), all finite.
 pub(crate) fn check_friction(mu_adhesion: f64, mu_slide: f64) -> Result<(), crate::VehicleError> {
-    crate::check::positive("mu_adhesion", mu_adhesion)?;
-    crate::check::non_negative("mu_slide", mu_slide)?;
+    require_positive("mu_adhesion", mu_adhesion)?;
+    require_non_negative("mu_slide", mu_slide)?;
     if mu_slide > mu_adhesion {
-        return Err(crate::VehicleError::invalid(
+        return Err(gear_core::InvalidParameter::new(
             "mu_slide",
             mu_slide,
             "<= mu_adhesion (the triple-S curve peaks at adhesion)",
-        ));
+        )
+        .into());
     }
     Ok(())
 }
