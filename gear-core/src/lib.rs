@@ -25,6 +25,7 @@
 //! assert!((mesh.loss_factor - 0.16606).abs() < 1e-5);
 //! # Ok::<(), gear_core::GearError>(())
 //! ```
+
 #![deny(missing_docs)]
 
 pub mod backlash;
@@ -38,6 +39,7 @@ pub mod outline;
 mod pair;
 mod parameter;
 mod wheel;
+mod wheel_side;
 
 pub use backlash::FlankMode;
 pub use bounds::{Bound, BACKLASH_RESOLUTION};
@@ -47,8 +49,7 @@ pub use contact::{
 pub use error::GearError;
 pub use kinematics::{MeshKinematics, WheelState};
 pub use laws::{
-    Compression, DrivingWheel, ForcingError, ForcingValue, FrictionLaw, MeshState, StiffnessLaw,
-    StiffnessParts,
+    Compression, ForcingError, ForcingValue, FrictionLaw, MeshState, StiffnessLaw, StiffnessParts,
 };
 pub use pair::{inverse_involute, involute, MeshGeometry, PairConstants, PairGeometry, PairKind};
 pub use parameter::{
@@ -56,6 +57,7 @@ pub use parameter::{
     InvalidParameter, Number,
 };
 pub use wheel::{Toothing, Wheel, WheelParameters};
+pub use wheel_side::WheelSide;
 
 /// Re-exported so law crates can register catalogue entries without naming the dependency.
 pub use inventory;

@@ -3,21 +3,12 @@
 use std::f64::consts::TAU;
 
 use gear_core::catalogue::StiffnessLawEntry;
-use gear_core::{require, Compression, GearError, PairConstants, StiffnessLaw, StiffnessParts};
+use gear_core::{
+    require, Compression, GearError, PairConstants, StiffnessLaw, StiffnessParts, WheelSide,
+};
 use serde::{Deserialize, Serialize};
 
 use crate::Linear;
-
-/// Wheel A or wheel B of the pair. Serialised as `"a"` or `"b"`.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Wheel {
-    /// Wheel A (the pinion of an internal pair).
-    #[default]
-    A,
-    /// Wheel B (the ring of an internal pair).
-    B,
-}
 
 /// A healthy stiffness law whose elastic and damping parts are multiplied by `factor` while
 /// the damaged tooth of the chosen wheel is in mesh:
@@ -55,7 +46,7 @@ pub struct DamagedTooth {
     #[serde(rename = "healthy")]
     pub law: Box<dyn StiffnessLaw>,
     /// The wheel with the damaged tooth.
-    pub wheel: Wheel,
+    pub wheel: WheelSide,
     /// Index of the damaged tooth, 0 ≤ tooth < z_w.
     pub tooth: u32,
     /// Factor on the elastic and damping parts while the tooth is in mesh, in [0, 1].
@@ -66,7 +57,7 @@ impl DamagedTooth {
     /// Validated law: `law` reduced by `factor` while `tooth` of `wheel` is in mesh.
     pub fn new(
         law: Box<dyn StiffnessLaw>,
-        wheel: Wheel,
+        wheel: WheelSide,
         tooth: u32,
         factor: f64,
     ) -> Result<Self, GearError> {
@@ -84,8 +75,8 @@ impl DamagedTooth {
     /// n_w = z_w φ_w / 2π.
     fn position(&self, c: &Compression) -> (f64, f64) {
         let (teeth, angle) = match self.wheel {
-            Wheel::A => (c.pair.teeth_a, c.angle_a),
-            Wheel::B => (c.pair.teeth_b, c.angle_b),
+            WheelSide::A => (c.pair.teeth_a, c.angle_a),
+            WheelSide::B => (c.pair.teeth_b, c.angle_b),
         };
         (teeth, teeth * angle / TAU)
     }
@@ -113,7 +104,7 @@ impl Default for DamagedTooth {
     fn default() -> Self {
         Self {
             law: Box::new(Linear::default()),
-            wheel: Wheel::A,
+            wheel: WheelSide::A,
             tooth: 0,
             factor: 0.6,
         }
@@ -141,10 +132,7 @@ impl StiffnessLaw for DamagedTooth {
     }
 
     fn validate_for(&self, pair: &PairConstants) -> Result<(), GearError> {
-        let teeth = match self.wheel {
-            Wheel::A => pair.teeth_a,
-            Wheel::B => pair.teeth_b,
-        };
+        let teeth = self.wheel.teeth(pair);
         let tooth = f64::from(self.tooth);
         require(
             "tooth",
@@ -173,20 +161,20 @@ mod tests {
     use crate::MeshCycle;
     use approx::assert_relative_eq;
 
-    fn damaged(wheel: Wheel, tooth: u32) -> DamagedTooth {
+    fn damaged(wheel: WheelSide, tooth: u32) -> DamagedTooth {
         DamagedTooth::new(Box::new(Linear::default()), wheel, tooth, 0.6).unwrap()
     }
 
     #[test]
     fn tooth_at_the_pitch_point_for_both_wheels() {
-        let law = damaged(Wheel::A, 0);
+        let law = damaged(WheelSide::A, 0);
         let pitch_a = TAU / 20.0;
         for (angle, tooth) in [(0.0, 0), (0.4, 0), (0.6, 1), (3.0, 3), (19.6, 0), (-0.4, 0)] {
             let c = compression(1e-6, 0.0, angle * pitch_a, 0.0);
             assert_eq!(law.tooth_at_pitch_point(&c), tooth, "A at {angle} pitches");
         }
         // Wheel B of the external 20/40 pair turns backwards: teeth 0, 39, 38, …
-        let law = damaged(Wheel::B, 0);
+        let law = damaged(WheelSide::B, 0);
         let pitch_b = TAU / 40.0;
         for (angle, tooth) in [(0.0, 0), (-0.6, 39), (-1.0, 39), (-2.2, 38), (-39.7, 0)] {
             let c = compression(1e-6, 0.0, 0.0, angle * pitch_b);
@@ -197,7 +185,7 @@ mod tests {
     #[test]
     fn reduced_while_the_tooth_is_in_mesh() {
         let eps = geometry().transverse_contact_ratio;
-        let law = damaged(Wheel::B, 38);
+        let law = damaged(WheelSide::B, 38);
         let healthy = Linear::default().force(&compression(1e-6, 1e-3, 0.0, 0.0));
         let pitch_b = TAU / 40.0;
         // Tooth 38 is at the pitch point at −2 pitches (and at 38 = −2 mod 40).
@@ -219,7 +207,7 @@ mod tests {
             assert_relative_eq!(f.damping, k * healthy.damping, max_relative = 1e-14);
         }
         // Wheel A: in mesh for one ε_α-wide window per revolution.
-        let law = damaged(Wheel::A, 5);
+        let law = damaged(WheelSide::A, 5);
         let n = 200_000;
         let pitch_a = TAU / 20.0;
         let inside = (0..n)
@@ -236,14 +224,14 @@ mod tests {
     fn a_tooth_beyond_the_wheel_is_an_error_naming_the_teeth() {
         let pair = compression(0.0, 0.0, 0.0, 0.0).pair;
         assert_eq!(pair.teeth_a, 20.0);
-        assert!(damaged(Wheel::A, 19).validate_for(&pair).is_ok());
-        let e = damaged(Wheel::A, 999).validate_for(&pair).unwrap_err();
+        assert!(damaged(WheelSide::A, 19).validate_for(&pair).is_ok());
+        let e = damaged(WheelSide::A, 999).validate_for(&pair).unwrap_err();
         let text = e.to_string();
         assert!(
             text.contains("`tooth` = 999") && text.contains("teeth"),
             "{text}"
         );
-        let healthy = DamagedTooth::new(Box::new(damaged(Wheel::B, 999)), Wheel::A, 0, 0.6);
+        let healthy = DamagedTooth::new(Box::new(damaged(WheelSide::B, 999)), WheelSide::A, 0, 0.6);
         let e = healthy
             .unwrap()
             .validate_for(&pair)
@@ -254,14 +242,14 @@ mod tests {
 
     #[test]
     fn wraps_any_law_and_validates_it() {
-        let law = DamagedTooth::new(Box::new(MeshCycle::default()), Wheel::A, 0, 0.0).unwrap();
+        let law = DamagedTooth::new(Box::new(MeshCycle::default()), WheelSide::A, 0, 0.0).unwrap();
         let f = law.force(&compression(1e-6, 1e-3, 0.0, 0.0));
         assert_eq!((f.elastic, f.damping), (0.0, 0.0));
-        let e = DamagedTooth::new(Box::new(Linear::default()), Wheel::A, 0, 1.5)
+        let e = DamagedTooth::new(Box::new(Linear::default()), WheelSide::A, 0, 1.5)
             .unwrap_err()
             .to_string();
         assert!(e.contains("factor") && e.contains("1.5"), "{e}");
-        let e = DamagedTooth::new(Box::new(Linear::default()), Wheel::A, 0, f64::NAN)
+        let e = DamagedTooth::new(Box::new(Linear::default()), WheelSide::A, 0, f64::NAN)
             .unwrap_err()
             .to_string();
         assert!(e.contains("factor") && e.contains("NaN"), "{e}");
@@ -269,7 +257,7 @@ mod tests {
             stiffness_per_width: -2.0,
             damping_per_width: 0.0,
         };
-        let e = DamagedTooth::new(Box::new(bad), Wheel::B, 0, 0.5)
+        let e = DamagedTooth::new(Box::new(bad), WheelSide::B, 0, 0.5)
             .unwrap_err()
             .to_string();
         assert!(
@@ -280,7 +268,7 @@ mod tests {
 
     #[test]
     fn nested_law_round_trips_through_json() {
-        let law = DamagedTooth::new(Box::new(MeshCycle::default()), Wheel::B, 7, 0.8).unwrap();
+        let law = DamagedTooth::new(Box::new(MeshCycle::default()), WheelSide::B, 7, 0.8).unwrap();
         let json = serde_json::to_value(&law as &dyn StiffnessLaw).unwrap();
         assert_eq!(json["law"], "damaged_tooth");
         assert_eq!(json["healthy"]["law"], "mesh_cycle");

@@ -16,7 +16,8 @@
 //! ## Example
 //!
 //! ```
-//! use gear_elasticity::{DamagedTooth, Linear, MeshCycle, Wheel};
+//! use gear_core::WheelSide;
+//! use gear_elasticity::{DamagedTooth, Linear, MeshCycle};
 //!
 //! // The paper's mesh: 20e6 N/m and 20e3 N·s/m per mm of face width.
 //! let law = Linear::per_mm(20e6, 20e3).unwrap();
@@ -24,7 +25,7 @@
 //!
 //! // Varying stiffness over the mesh cycle, tooth 3 of wheel B cracked (40 % less stiff).
 //! let cycle = MeshCycle::new(2e10, 0.7, 2e7, 0.1).unwrap();
-//! let cracked = DamagedTooth::new(Box::new(cycle), Wheel::B, 3, 0.6).unwrap();
+//! let cracked = DamagedTooth::new(Box::new(cycle), WheelSide::B, 3, 0.6).unwrap();
 //! assert_eq!(cracked.factor, 0.6);
 //! ```
 #![deny(missing_docs)]
@@ -37,7 +38,7 @@ mod table;
 #[cfg(test)]
 mod test_support;
 
-pub use damaged_tooth::{DamagedTooth, Wheel};
+pub use damaged_tooth::DamagedTooth;
 pub use linear::Linear;
 pub use mesh_cycle::MeshCycle;
 pub use nonlinear::{Nonlinear, DEFORMATION_RESOLUTION};

@@ -1,8 +1,8 @@
 //! Properties of every stiffness law: finite output, elastic part ≥ 0 and monotone in δ at any
 //! mesh position; the nonlinear law is continuous and C¹.
 
-use gear_core::{Compression, PairGeometry, StiffnessLaw, WheelParameters};
-use gear_elasticity::{DamagedTooth, Linear, MeshCycle, Nonlinear, Table, Wheel};
+use gear_core::{Compression, PairGeometry, StiffnessLaw, WheelParameters, WheelSide};
+use gear_elasticity::{DamagedTooth, Linear, MeshCycle, Nonlinear, Table};
 use proptest::prelude::*;
 
 fn compression(deformation: f64, rate: f64, angle_a: f64, angle_b: f64) -> Compression {
@@ -39,7 +39,7 @@ fn laws() -> impl Strategy<Value = Vec<Box<dyn StiffnessLaw>>> {
                 .unwrap()
                 .with_phase(mc.2)
                 .unwrap();
-            let wheel = if dt.2 { Wheel::B } else { Wheel::A };
+            let wheel = if dt.2 { WheelSide::B } else { WheelSide::A };
             // Table from positive steps in δ and non-negative segment slopes.
             let mut points = vec![[0.0, 0.0]];
             for (step, slope) in table {

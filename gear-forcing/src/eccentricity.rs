@@ -3,10 +3,11 @@
 use gear_core::catalogue::ForcingErrorEntry;
 use gear_core::{
     require_finite, require_non_negative, ForcingError, ForcingValue, GearError, PairConstants,
+    WheelSide,
 };
 use serde::{Deserialize, Serialize};
 
-use crate::{Wheel, DEFAULT_LINE_OF_ACTION_ANGLE};
+use crate::DEFAULT_LINE_OF_ACTION_ANGLE;
 
 /// Eccentricity e of one wheel's geometric centre from its axis of rotation:
 ///
@@ -28,7 +29,7 @@ use crate::{Wheel, DEFAULT_LINE_OF_ACTION_ANGLE};
 #[serde(deny_unknown_fields)]
 pub struct Eccentricity {
     /// The eccentric wheel.
-    pub wheel: Wheel,
+    pub wheel: WheelSide,
     /// Eccentricity e, m (≥ 0).
     pub eccentricity: f64,
     /// Phase φ₀ of the offset at φ_w = 0, rad.
@@ -44,7 +45,7 @@ fn default_line_of_action_angle() -> f64 {
 
 impl Eccentricity {
     /// Validated eccentricity e (m) of `wheel` with phase φ₀ (rad) and ψ = 20°.
-    pub fn new(wheel: Wheel, eccentricity: f64, phase: f64) -> Result<Self, GearError> {
+    pub fn new(wheel: WheelSide, eccentricity: f64, phase: f64) -> Result<Self, GearError> {
         let law = Self {
             wheel,
             eccentricity,
@@ -67,7 +68,7 @@ impl Default for Eccentricity {
     /// 10 µm on wheel A, phase 0, ψ = 20°.
     fn default() -> Self {
         Self {
-            wheel: Wheel::A,
+            wheel: WheelSide::A,
             eccentricity: 10e-6,
             phase: 0.0,
             line_of_action_angle: DEFAULT_LINE_OF_ACTION_ANGLE,
@@ -78,10 +79,9 @@ impl Default for Eccentricity {
 #[typetag::serde(name = "eccentricity")]
 impl ForcingError for Eccentricity {
     fn evaluate(&self, angle_a: f64, angle_b: f64, _pair: &PairConstants) -> ForcingValue {
-        let x = self.wheel.angle(angle_a, angle_b) + self.phase + self.line_of_action_angle;
+        let x = self.wheel.pick(angle_a, angle_b) + self.phase + self.line_of_action_angle;
         let (sin, cos) = x.sin_cos();
-        self.wheel
-            .value(self.eccentricity * sin, self.eccentricity * cos)
+        ForcingValue::following(self.wheel, self.eccentricity * sin, self.eccentricity * cos)
     }
 
     fn validate(&self) -> Result<(), GearError> {
@@ -109,7 +109,7 @@ mod tests {
 
     #[test]
     fn value_follows_the_sine() {
-        let law = Eccentricity::new(Wheel::A, 1e-5, 0.3).unwrap();
+        let law = Eccentricity::new(WheelSide::A, 1e-5, 0.3).unwrap();
         let psi = DEFAULT_LINE_OF_ACTION_ANGLE;
         let v = law.evaluate(FRAC_PI_2 - 0.3 - psi, 7.0, &pair());
         assert_relative_eq!(v.distance, 1e-5, max_relative = 1e-14);
@@ -121,7 +121,7 @@ mod tests {
 
     #[test]
     fn derivative_matches_finite_difference_for_both_wheels() {
-        for wheel in [Wheel::A, Wheel::B] {
+        for wheel in [WheelSide::A, WheelSide::B] {
             let law = Eccentricity::new(wheel, 2e-5, -1.1)
                 .unwrap()
                 .with_line_of_action_angle(0.4)
@@ -133,7 +133,7 @@ mod tests {
                 assert_relative_eq!(v.d_angle_b, db, epsilon = 1e-13);
             }
         }
-        let v = Eccentricity::new(Wheel::B, 1e-5, 0.0)
+        let v = Eccentricity::new(WheelSide::B, 1e-5, 0.0)
             .unwrap()
             .evaluate(0.2, 0.5, &pair());
         assert_eq!(v.d_angle_a, 0.0);
@@ -152,11 +152,11 @@ mod tests {
 
     #[test]
     fn invalid_values_are_named() {
-        let e = Eccentricity::new(Wheel::A, -1e-6, 0.0)
+        let e = Eccentricity::new(WheelSide::A, -1e-6, 0.0)
             .unwrap_err()
             .to_string();
         assert!(e.contains("eccentricity") && e.contains("-1e-6"), "{e}");
-        let e = Eccentricity::new(Wheel::A, 1e-6, f64::NAN)
+        let e = Eccentricity::new(WheelSide::A, 1e-6, f64::NAN)
             .unwrap_err()
             .to_string();
         assert!(e.contains("phase") && e.contains("NaN"), "{e}");
@@ -169,7 +169,7 @@ mod tests {
             "{e}"
         );
         assert!(matches!(
-            Eccentricity::new(Wheel::A, f64::NAN, 0.0),
+            Eccentricity::new(WheelSide::A, f64::NAN, 0.0),
             Err(GearError::InvalidParameter(_))
         ));
     }
@@ -178,7 +178,7 @@ mod tests {
     fn line_of_action_angle_defaults_when_missing() {
         let law: Eccentricity =
             serde_json::from_str(r#"{"wheel": "b", "eccentricity": 1e-5, "phase": 0.5}"#).unwrap();
-        assert_eq!(law.wheel, Wheel::B);
+        assert_eq!(law.wheel, WheelSide::B);
         assert_eq!(law.line_of_action_angle, 20f64.to_radians());
     }
 }

@@ -3,10 +3,9 @@
 use gear_core::catalogue::ForcingErrorEntry;
 use gear_core::{
     require_finite, ForcingError, ForcingValue, GearError, InvalidParameter, PairConstants,
+    WheelSide,
 };
 use serde::{Deserialize, Serialize};
-
-use crate::Wheel;
 
 /// The fundamental order of a [`Fourier`] series.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -33,7 +32,7 @@ pub enum Order {
 #[serde(deny_unknown_fields)]
 pub struct Fourier {
     /// The wheel whose angle the series follows.
-    pub wheel: Wheel,
+    pub wheel: WheelSide,
     /// Fundamental order: once per revolution or once per tooth.
     pub order: Order,
     /// Amplitudes a_1 … a_N, m.
@@ -45,7 +44,7 @@ pub struct Fourier {
 impl Fourier {
     /// Validated series; `amplitudes` (m) and `phases` (rad) must have the same length.
     pub fn new(
-        wheel: Wheel,
+        wheel: WheelSide,
         order: Order,
         amplitudes: Vec<f64>,
         phases: Vec<f64>,
@@ -73,7 +72,7 @@ impl Default for Fourier {
     /// Mesh order of wheel A: 1 µm first and 0.3 µm second harmonic.
     fn default() -> Self {
         Self {
-            wheel: Wheel::A,
+            wheel: WheelSide::A,
             order: Order::Mesh,
             amplitudes: vec![1e-6, 0.3e-6],
             phases: vec![0.0, 0.0],
@@ -85,7 +84,7 @@ impl Default for Fourier {
 impl ForcingError for Fourier {
     fn evaluate(&self, angle_a: f64, angle_b: f64, pair: &PairConstants) -> ForcingValue {
         let n = self.fundamental(pair);
-        let phi = self.wheel.angle(angle_a, angle_b);
+        let phi = self.wheel.pick(angle_a, angle_b);
         let (mut distance, mut derivative) = (0.0, 0.0);
         for (k, (a, p)) in self.amplitudes.iter().zip(&self.phases).enumerate() {
             let kn = (k + 1) as f64 * n;
@@ -93,7 +92,7 @@ impl ForcingError for Fourier {
             distance += a * sin;
             derivative += a * kn * cos;
         }
-        self.wheel.value(distance, derivative)
+        ForcingValue::following(self.wheel, distance, derivative)
     }
 
     fn validate(&self) -> Result<(), GearError> {
@@ -134,11 +133,11 @@ mod tests {
     #[test]
     fn single_harmonic_values() {
         let p = pair();
-        let law = Fourier::new(Wheel::A, Order::Rotation, vec![2e-6], vec![0.5]).unwrap();
+        let law = Fourier::new(WheelSide::A, Order::Rotation, vec![2e-6], vec![0.5]).unwrap();
         let v = law.evaluate(FRAC_PI_2 - 0.5, 1.0, &p);
         assert_relative_eq!(v.distance, 2e-6, max_relative = 1e-14);
         // Mesh order of wheel B (40 teeth): the maximum repeats every tooth.
-        let law = Fourier::new(Wheel::B, Order::Mesh, vec![2e-6], vec![0.0]).unwrap();
+        let law = Fourier::new(WheelSide::B, Order::Mesh, vec![2e-6], vec![0.0]).unwrap();
         let tooth = TAU / 40.0;
         for j in [0.0, 1.0, 17.0] {
             let v = law.evaluate(0.3, (0.25 + j) * tooth, &p);
@@ -152,7 +151,7 @@ mod tests {
     fn sum_of_harmonics() {
         let p = pair();
         let law = Fourier::new(
-            Wheel::A,
+            WheelSide::A,
             Order::Mesh,
             vec![1e-6, -0.5e-6, 0.2e-6],
             vec![0.1, 2.0, -1.0],
@@ -170,7 +169,7 @@ mod tests {
 
     #[test]
     fn derivative_matches_finite_difference() {
-        for (wheel, order) in [(Wheel::A, Order::Mesh), (Wheel::B, Order::Rotation)] {
+        for (wheel, order) in [(WheelSide::A, Order::Mesh), (WheelSide::B, Order::Rotation)] {
             let law = Fourier::new(wheel, order, vec![1e-6, 0.4e-6], vec![0.3, -0.8]).unwrap();
             for (a, b) in [(0.0, 0.0), (0.41, -1.7), (-3.0, 5.5)] {
                 let v = law.evaluate(a, b, &pair());
@@ -195,7 +194,7 @@ mod tests {
     #[test]
     fn invalid_values_are_named() {
         let e = Fourier::new(
-            Wheel::A,
+            WheelSide::A,
             Order::Mesh,
             vec![1e-6, 2e-6, 3e-6],
             vec![0.0, 0.0],
@@ -206,19 +205,29 @@ mod tests {
             e.contains("phases") && e.contains("amplitudes") && e.contains('3') && e.contains('2'),
             "{e}"
         );
-        let e = Fourier::new(Wheel::A, Order::Mesh, vec![1e-6, f64::NAN], vec![0.0, 0.0])
-            .unwrap_err()
-            .to_string();
+        let e = Fourier::new(
+            WheelSide::A,
+            Order::Mesh,
+            vec![1e-6, f64::NAN],
+            vec![0.0, 0.0],
+        )
+        .unwrap_err()
+        .to_string();
         assert!(e.contains("amplitudes[1]") && e.contains("NaN"), "{e}");
-        let e = Fourier::new(Wheel::A, Order::Rotation, vec![1e-6], vec![f64::INFINITY])
-            .unwrap_err()
-            .to_string();
+        let e = Fourier::new(
+            WheelSide::A,
+            Order::Rotation,
+            vec![1e-6],
+            vec![f64::INFINITY],
+        )
+        .unwrap_err()
+        .to_string();
         assert!(e.contains("phases[0]") && e.contains("inf"), "{e}");
     }
 
     #[test]
     fn empty_series_is_zero() {
-        let law = Fourier::new(Wheel::A, Order::Mesh, vec![], vec![]).unwrap();
+        let law = Fourier::new(WheelSide::A, Order::Mesh, vec![], vec![]).unwrap();
         assert_eq!(law.evaluate(1.0, 2.0, &pair()), ForcingValue::default());
     }
 }

@@ -17,22 +17,21 @@
 //! ## Example
 //!
 //! ```
-//! use gear_core::{ForcingError, PairGeometry, WheelParameters};
-//! use gear_forcing::{Eccentricity, NoError, Wheel};
+//! use gear_core::{ForcingError, PairGeometry, WheelParameters, WheelSide};
+//! use gear_forcing::{Eccentricity, NoError};
 //!
 //! let w = WheelParameters::external(20, 2e-3, 0.349, 0.02).build("w").unwrap();
 //! let pair = PairGeometry::new(w.clone(), w).unwrap();
 //! let v = NoError.evaluate(1.0, 2.0, &pair.constants);
 //! assert_eq!(v.distance, 0.0);
 //!
-//! let e = Eccentricity::new(Wheel::A, 10e-6, 0.0)?;
+//! let e = Eccentricity::new(WheelSide::A, 10e-6, 0.0)?;
 //! let v = e.evaluate(0.0, 0.0, &pair.constants);
 //! assert!((v.distance - 10e-6 * 20f64.to_radians().sin()).abs() < 1e-18);
 //! assert_eq!(v.d_angle_b, 0.0);
 //! # Ok::<(), gear_core::GearError>(())
 //! ```
 #![deny(missing_docs)]
-
 mod eccentricity;
 mod fourier;
 mod misalignment;
@@ -41,7 +40,6 @@ mod sum;
 mod table;
 #[cfg(test)]
 mod test_support;
-mod wheel_choice;
 
 pub use eccentricity::Eccentricity;
 pub use fourier::{Fourier, Order};
@@ -49,7 +47,6 @@ pub use misalignment::Misalignment;
 pub use no_error::NoError;
 pub use sum::Sum;
 pub use table::{Interpolation, Table};
-pub use wheel_choice::Wheel;
 
 /// Default line-of-action angle ψ of [`Eccentricity`] and [`Misalignment`]: 20° (the
 /// standard pressure angle), rad.

@@ -1,10 +1,10 @@
 //! Several forcing errors acting together.
 
 use gear_core::catalogue::ForcingErrorEntry;
-use gear_core::{ForcingError, ForcingValue, GearError, PairConstants};
+use gear_core::{ForcingError, ForcingValue, GearError, PairConstants, WheelSide};
 use serde::{Deserialize, Serialize};
 
-use crate::{Eccentricity, Wheel};
+use crate::Eccentricity;
 
 /// The sum of forcing errors: Δ_AB,0 = Σ_i Δ_i(φ_A, φ_B), derivatives summed — e.g. the
 /// eccentricities of both wheels of a stage (paper §5.3). Units as the terms (m, m/rad).
@@ -34,7 +34,7 @@ impl Default for Sum {
             })
         };
         Self {
-            terms: vec![eccentric(Wheel::A), eccentric(Wheel::B)],
+            terms: vec![eccentric(WheelSide::A), eccentric(WheelSide::B)],
         }
     }
 }
@@ -81,12 +81,12 @@ mod tests {
         let v = s.evaluate(a, b, &pair);
         let (ea, eb) = (
             Eccentricity {
-                wheel: Wheel::A,
+                wheel: WheelSide::A,
                 ..Eccentricity::default()
             }
             .evaluate(a, b, &pair),
             Eccentricity {
-                wheel: Wheel::B,
+                wheel: WheelSide::B,
                 ..Eccentricity::default()
             }
             .evaluate(a, b, &pair),

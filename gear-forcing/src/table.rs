@@ -4,11 +4,10 @@ use std::f64::consts::TAU;
 
 use gear_core::catalogue::ForcingErrorEntry;
 use gear_core::{
-    require, require_finite, ForcingError, ForcingValue, GearError, InvalidParameter, PairConstants,
+    require, require_finite, ForcingError, ForcingValue, GearError, InvalidParameter,
+    PairConstants, WheelSide,
 };
 use serde::{Deserialize, Serialize};
-
-use crate::Wheel;
 
 /// How a [`Table`] interpolates between its points.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -43,7 +42,7 @@ pub enum Interpolation {
 #[serde(deny_unknown_fields)]
 pub struct Table {
     /// The wheel whose angle the table follows.
-    pub wheel: Wheel,
+    pub wheel: WheelSide,
     /// Points (φ_i rad, Δ_i m) over one revolution, angles strictly increasing in [0, 2π).
     pub points: Vec<[f64; 2]>,
     /// Interpolation between the points.
@@ -53,7 +52,7 @@ pub struct Table {
 impl Table {
     /// Validated table of (angle rad, Δ₀ m) points over one revolution of `wheel`.
     pub fn new(
-        wheel: Wheel,
+        wheel: WheelSide,
         points: Vec<[f64; 2]>,
         interpolation: Interpolation,
     ) -> Result<Self, GearError> {
@@ -124,7 +123,7 @@ impl Default for Table {
     /// A cubic once-per-revolution wave of 5 µm on wheel A, from four points.
     fn default() -> Self {
         Self {
-            wheel: Wheel::A,
+            wheel: WheelSide::A,
             points: vec![
                 [0.0, 0.0],
                 [0.25 * TAU, 5e-6],
@@ -139,8 +138,8 @@ impl Default for Table {
 #[typetag::serde(name = "table")]
 impl ForcingError for Table {
     fn evaluate(&self, angle_a: f64, angle_b: f64, _pair: &PairConstants) -> ForcingValue {
-        let (distance, derivative) = self.interpolate(self.wheel.angle(angle_a, angle_b));
-        self.wheel.value(distance, derivative)
+        let (distance, derivative) = self.interpolate(self.wheel.pick(angle_a, angle_b));
+        ForcingValue::following(self.wheel, distance, derivative)
     }
 
     fn validate(&self) -> Result<(), GearError> {
@@ -190,14 +189,14 @@ mod tests {
         ]
     }
 
-    fn table(wheel: Wheel, interpolation: Interpolation) -> Table {
+    fn table(wheel: WheelSide, interpolation: Interpolation) -> Table {
         Table::new(wheel, points(), interpolation).unwrap()
     }
 
     #[test]
     fn passes_through_the_points() {
         for interpolation in [Interpolation::Linear, Interpolation::Cubic] {
-            let law = table(Wheel::A, interpolation);
+            let law = table(WheelSide::A, interpolation);
             for [x, y] in points() {
                 let v = law.evaluate(x, 0.0, &pair()).distance;
                 assert_relative_eq!(v, y, epsilon = 1e-20);
@@ -207,7 +206,7 @@ mod tests {
 
     #[test]
     fn linear_values_and_slopes() {
-        let law = table(Wheel::B, Interpolation::Linear);
+        let law = table(WheelSide::B, Interpolation::Linear);
         let v = law.evaluate(9.0, 1.75, &pair());
         assert_relative_eq!(v.distance, 1e-6, epsilon = 1e-20);
         assert_relative_eq!(v.d_angle_b, -6e-6 / 1.5, max_relative = 1e-12);
@@ -227,7 +226,7 @@ mod tests {
     #[test]
     fn derivative_matches_finite_difference() {
         for interpolation in [Interpolation::Linear, Interpolation::Cubic] {
-            for wheel in [Wheel::A, Wheel::B] {
+            for wheel in [WheelSide::A, WheelSide::B] {
                 let law = table(wheel, interpolation);
                 // Away from the points (the linear table has kinks there).
                 for x in [0.1, 0.6, 2.0, 3.3, 5.0, 6.0, -1.0, 13.0] {
@@ -242,7 +241,7 @@ mod tests {
 
     #[test]
     fn cubic_slope_is_continuous_at_the_points() {
-        let law = table(Wheel::A, Interpolation::Cubic);
+        let law = table(WheelSide::A, Interpolation::Cubic);
         for (j, [x, _]) in points().into_iter().enumerate() {
             let left = law.evaluate(x - 1e-10, 0.0, &pair());
             let right = law.evaluate(x + 1e-10, 0.0, &pair());
@@ -263,7 +262,7 @@ mod tests {
     #[test]
     fn periodic_in_one_revolution() {
         for interpolation in [Interpolation::Linear, Interpolation::Cubic] {
-            let law = table(Wheel::A, interpolation);
+            let law = table(WheelSide::A, interpolation);
             for x in [0.0, 0.2, 1.7, 6.2] {
                 let v0 = law.evaluate(x, 0.0, &pair());
                 for turns in [-2.0, 1.0, 5.0] {
@@ -281,7 +280,7 @@ mod tests {
     #[test]
     fn two_points_and_the_default_table() {
         let law = Table::new(
-            Wheel::A,
+            WheelSide::A,
             vec![[0.0, 1e-6], [3.0, -1e-6]],
             Interpolation::Cubic,
         )
@@ -304,7 +303,7 @@ mod tests {
     #[test]
     fn invalid_tables_are_named() {
         let new = |points: Vec<[f64; 2]>| {
-            Table::new(Wheel::A, points, Interpolation::Linear)
+            Table::new(WheelSide::A, points, Interpolation::Linear)
                 .unwrap_err()
                 .to_string()
         };
@@ -330,7 +329,7 @@ mod tests {
     #[test]
     fn unvalidated_empty_table_does_not_panic() {
         let law = Table {
-            wheel: Wheel::A,
+            wheel: WheelSide::A,
             points: vec![],
             interpolation: Interpolation::Cubic,
         };

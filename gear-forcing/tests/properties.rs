@@ -2,8 +2,10 @@
 
 use std::f64::consts::TAU;
 
-use gear_core::{ForcingError, ForcingValue, PairConstants, PairGeometry, WheelParameters};
-use gear_forcing::{Eccentricity, Fourier, Interpolation, Misalignment, Order, Table, Wheel};
+use gear_core::{
+    ForcingError, ForcingValue, PairConstants, PairGeometry, WheelParameters, WheelSide,
+};
+use gear_forcing::{Eccentricity, Fourier, Interpolation, Misalignment, Order, Table};
 use proptest::prelude::*;
 
 fn pair() -> PairConstants {
@@ -31,8 +33,8 @@ fn derivative_error(law: &dyn ForcingError, a: f64, b: f64, h: f64) -> f64 {
     (v.d_angle_a - da).abs().max((v.d_angle_b - db).abs())
 }
 
-fn wheel() -> impl Strategy<Value = Wheel> {
-    prop_oneof![Just(Wheel::A), Just(Wheel::B)]
+fn wheel() -> impl Strategy<Value = WheelSide> {
+    prop_oneof![Just(WheelSide::A), Just(WheelSide::B)]
 }
 
 fn eccentricity() -> impl Strategy<Value = Eccentricity> {
@@ -136,8 +138,8 @@ proptest! {
         let p = pair();
         let n = match (law.order, law.wheel) {
             (Order::Rotation, _) => 1.0,
-            (Order::Mesh, Wheel::A) => p.teeth_a,
-            (Order::Mesh, Wheel::B) => p.teeth_b,
+            (Order::Mesh, WheelSide::A) => p.teeth_a,
+            (Order::Mesh, WheelSide::B) => p.teeth_b,
         };
         let scale: f64 = law
             .amplitudes
@@ -154,7 +156,7 @@ proptest! {
         law in any_table(), a in -20.0..20.0, b in -20.0..20.0,
     ) {
         // The linear table has kinks at its points: stay away from them.
-        let x = law.wheel.angle(a, b);
+        let x = law.wheel.pick(a, b);
         if law.interpolation == Interpolation::Linear {
             prop_assume!(distance_to_points(&law, x) > 1e-5);
         }
@@ -187,7 +189,7 @@ proptest! {
     ) {
         let p = pair();
         let shift = f64::from(turns) * TAU;
-        let fo = Fourier::new(Wheel::A, Order::Mesh, vec![1e-6, 2e-7], vec![0.3, 1.0]).unwrap();
+        let fo = Fourier::new(WheelSide::A, Order::Mesh, vec![1e-6, 2e-7], vec![0.3, 1.0]).unwrap();
         let laws: [&dyn ForcingError; 3] = [&e, &fo, &t];
         for law in laws {
             let (v0, v1) = (law.evaluate(x, x, &p), law.evaluate(x + shift, x + shift, &p));

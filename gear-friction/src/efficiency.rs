@@ -1,6 +1,6 @@
 //! Turning efficiencies (and no-load torques) into the mesh friction force.
 
-use gear_core::{DrivingWheel, MeshState};
+use gear_core::{MeshState, WheelSide};
 
 /// Losses of one mesh by power-flow direction, as in MSL `LossyGear`: mesh efficiencies for
 /// A driving (η_mf1) and B driving (η_mf2), and no-load (bearing) torques referred to wheel A.
@@ -48,11 +48,11 @@ impl MeshLosses {
         let (k, i) = (p.kind_sign, p.base_radius_b / p.base_radius_a);
         let torque = mesh.normal_force * p.base_radius_a;
         let moment = match mesh.driving_wheel(direction) {
-            DrivingWheel::A => {
+            WheelSide::A => {
                 let eta = self.a_to_b;
                 ((1.0 - eta) * torque + self.no_load_a_drives) / (eta + k / i).max(1e-3)
             }
-            DrivingWheel::B => {
+            WheelSide::B => {
                 let eta = self.b_to_a;
                 ((1.0 - eta) * torque + eta * self.no_load_b_drives) / (1.0 + k * eta / i).max(1e-3)
             }

@@ -11,9 +11,9 @@ mod common;
 use std::f64::consts::TAU;
 
 use common::*;
-use gear_core::{ForcingError, GearContact};
+use gear_core::{ForcingError, GearContact, WheelSide};
 use gear_elasticity::Linear;
-use gear_forcing::{Eccentricity, Fourier, Interpolation, Order, Table, Wheel};
+use gear_forcing::{Eccentricity, Fourier, Interpolation, Order, Table};
 use gear_friction::NoFriction;
 use planar_mech::{
     simulate, AppliedTorque, BodySpec, GearMesh, Joint, ModelBuilder, Motion, Signal,
@@ -148,7 +148,7 @@ fn assert_loaded(r: &Record) {
 #[test]
 fn eccentricity_gives_its_amplitude_at_the_rotation_frequency() {
     let e = 10e-6;
-    let law = Eccentricity::new(Wheel::A, e, 0.0).unwrap();
+    let law = Eccentricity::new(WheelSide::A, e, 0.0).unwrap();
     let r = run(Box::new(law), 1.0, 3.0);
     assert_loaded(&r);
     let fitted = fitted_amplitude(&r.transmission_error, &r.phi_a);
@@ -183,7 +183,13 @@ fn eccentricity_gives_its_amplitude_at_the_rotation_frequency() {
 /// Two mesh-order harmonics of wheel A appear in the transmission error as −Δ₀.
 #[test]
 fn fourier_error_is_reproduced_quasi_statically() {
-    let law = Fourier::new(Wheel::A, Order::Mesh, vec![2e-6, 0.5e-6], vec![0.4, -1.2]).unwrap();
+    let law = Fourier::new(
+        WheelSide::A,
+        Order::Mesh,
+        vec![2e-6, 0.5e-6],
+        vec![0.4, -1.2],
+    )
+    .unwrap();
     let r = run(Box::new(law.clone()), 0.5, 2.5);
     assert_loaded(&r);
     let deviation = relative_deviation(&r, &law);
@@ -206,7 +212,7 @@ fn table_points() -> Vec<[f64; 2]> {
 /// A cubic table on wheel B: the transmission error is −Δ₀.
 #[test]
 fn cubic_table_error_is_reproduced_quasi_statically() {
-    let law = Table::new(Wheel::B, table_points(), Interpolation::Cubic).unwrap();
+    let law = Table::new(WheelSide::B, table_points(), Interpolation::Cubic).unwrap();
     // Wheel B turns once in 2 s.
     let r = run(Box::new(law.clone()), 0.5, 4.5);
     assert_loaded(&r);
@@ -218,7 +224,7 @@ fn cubic_table_error_is_reproduced_quasi_statically() {
 /// A linear table on wheel A: the kinks excite the mesh briefly, the error is still −Δ₀.
 #[test]
 fn linear_table_error_is_reproduced_quasi_statically() {
-    let law = Table::new(Wheel::A, table_points(), Interpolation::Linear).unwrap();
+    let law = Table::new(WheelSide::A, table_points(), Interpolation::Linear).unwrap();
     let r = run(Box::new(law.clone()), 0.5, 2.5);
     assert_loaded(&r);
     let deviation = relative_deviation(&r, &law);

@@ -13,8 +13,8 @@ mod common;
 use std::f64::consts::{PI, TAU};
 
 use common::{pair, FACE_WIDTH};
-use gear_core::{GearContact, StiffnessLaw};
-use gear_elasticity::{DamagedTooth, MeshCycle, Wheel};
+use gear_core::{GearContact, StiffnessLaw, WheelSide};
+use gear_elasticity::{DamagedTooth, MeshCycle};
 use gear_forcing::NoError;
 use gear_friction::NoFriction;
 use planar_mech::{
@@ -178,7 +178,7 @@ fn damaged_tooth_ripple_repeats_once_per_revolution_of_its_wheel() {
     let dt = t_m / 32.0;
     let revolution_b = TAU / (SPEED_A * Z_A / Z_B);
     // Tooth 35 of B first meets the pitch point after 5 mesh periods (B turns backwards).
-    let damaged = DamagedTooth::new(Box::new(cycle_law()), Wheel::B, 35, 0.6).unwrap();
+    let damaged = DamagedTooth::new(Box::new(cycle_law()), WheelSide::B, 35, 0.6).unwrap();
     let end = 3.3 * revolution_b;
     let healthy = run(Box::new(cycle_law()), end, dt);
     let cracked = run(Box::new(damaged), end, dt);

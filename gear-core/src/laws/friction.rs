@@ -6,6 +6,7 @@ use dyn_clone::DynClone;
 
 use crate::error::GearError;
 use crate::pair::{MeshGeometry, PairConstants};
+use crate::wheel_side::WheelSide;
 
 /// What a friction law may use: the mesh's loads, speeds and working geometry (SI units).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -38,23 +39,15 @@ pub struct MeshState {
     pub geometry: MeshGeometry,
 }
 
-/// Which wheel delivers power into the mesh.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum DrivingWheel {
-    /// Wheel A drives (power flows A → B).
-    A,
-    /// Wheel B drives (power flows B → A).
-    B,
-}
-
 impl MeshState {
-    /// The driving wheel for relative motion in `direction` (sign of ω_A − ω_B): A drives when
-    /// the load direction and the motion have the same sign (A's power F r_bA (ω_A − θ̇) > 0).
-    pub fn driving_wheel(&self, direction: f64) -> DrivingWheel {
+    /// The wheel that delivers power into the mesh for relative motion in `direction` (sign
+    /// of ω_A − ω_B): A (power flows A → B) when the load direction and the motion have the
+    /// same sign (A's power F r_bA (ω_A − θ̇) > 0), else B.
+    pub fn driving_wheel(&self, direction: f64) -> WheelSide {
         if self.load_sign * direction >= 0.0 {
-            DrivingWheel::A
+            WheelSide::A
         } else {
-            DrivingWheel::B
+            WheelSide::B
         }
     }
 }

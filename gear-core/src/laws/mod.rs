@@ -6,5 +6,5 @@ mod friction;
 mod stiffness;
 
 pub use forcing::{ForcingError, ForcingValue};
-pub use friction::{DrivingWheel, FrictionLaw, MeshState};
+pub use friction::{FrictionLaw, MeshState};
 pub use stiffness::{Compression, StiffnessLaw, StiffnessParts};
