@@ -117,7 +117,8 @@ impl FrictionLaw for SpeedDrag {
     }
 
     fn validate(&self) -> Result<(), GearError> {
-        gear_core::require_non_negative("coefficient", self.coefficient).map(|_| ())
+        gear_core::require_non_negative("coefficient", self.coefficient)?;
+        Ok(())
     }
 }
 

@@ -25,9 +25,10 @@ pub struct Wrench {
 /// How the tooth friction acts at this instant (the friction state of the mesh element).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub enum FrictionMode {
-    /// Friction with the sign of the sliding speed (event-free laws; zero at zero speed).
+    /// Event-free friction: the law's sliding force with the sign of the sliding speed (zero at
+    /// zero speed), no stick-slip state machine (laws without stiction).
     #[default]
-    Slip,
+    EventFree,
     /// Sliding forwards (ω_A − ω_B > 0): the law's sliding force, opposing forward motion.
     Forward,
     /// Sliding backwards (ω_A − ω_B < 0).
@@ -41,9 +42,9 @@ pub enum FrictionMode {
 /// fitting (rounding of the wheel positions); a larger overlap is a [`GearError::Misfit`].
 pub const ASSEMBLY_TOLERANCE: f64 = 1e-9;
 
-/// Load scale F_h = 100 N below which event-free friction sees a smoothed load magnitude:
-/// s·F with s = tanh(F/F_h) instead of |F|, so friction ∝ load has no kink at a load reversal.
-/// Above 2 F_h the load is |F| within 4 % (within 1e-9 above 11 F_h); below, the friction is
+/// Load scale F_s = 100 N below which event-free friction sees a smoothed load magnitude:
+/// s·F with s = tanh(F/F_s) instead of |F|, so friction ∝ load has no kink at a load reversal.
+/// Above 2 F_s the load is |F| within 4 % (within 1e-9 above 11 F_s); below, the friction is
 /// underestimated. Why 100 N: docs/decisions.md §13.
 pub const EVENT_FREE_LOAD_SMOOTHING: f64 = 100.0;
 
@@ -55,7 +56,7 @@ pub struct MeshModes {
     /// How the friction acts.
     pub friction: FrictionMode,
     /// Load direction s (±1) the friction sees the load with in the Forward / Stuck / Backward
-    /// modes (see `MeshState::normal_force`); the event-free `Slip` mode uses tanh(F/F_h)
+    /// modes (see `MeshState::friction_load`); the `EventFree` mode uses tanh(F/F_s)
     /// ([`EVENT_FREE_LOAD_SMOOTHING`]).
     pub load_sign: f64,
 }
@@ -64,7 +65,7 @@ impl Default for MeshModes {
     fn default() -> Self {
         Self {
             flank: FlankMode::Drive,
-            friction: FrictionMode::Slip,
+            friction: FrictionMode::EventFree,
             load_sign: 1.0,
         }
     }
@@ -271,7 +272,7 @@ where
     pub fn static_force(&self, eval: &MeshEvaluation, direction: f64) -> Option<f64> {
         let mut mesh = eval.mesh;
         mesh.load_sign = if mesh.flank_force < 0.0 { -1.0 } else { 1.0 };
-        mesh.normal_force = mesh.flank_force.abs();
+        mesh.friction_load = mesh.flank_force.abs();
         self.friction.static_force(&mesh, direction)
     }
 
@@ -316,16 +317,16 @@ where
         };
         let r_a = self.pair.wheel_a.base_radius + forcing.d_angle_a;
         let r_b = self.pair.kind.sign() * self.pair.wheel_b.base_radius + forcing.d_angle_b;
-        // Event-free friction (Slip) sees the load |F|, smoothed within ±F_h of a reversal
-        // (s = tanh(F/F_h), so s·F has no kink); the state machine's modes see the load
+        // Event-free friction sees the load |F|, smoothed within ±F_s of a reversal
+        // (s = tanh(F/F_s), so s·F has no kink); the state machine's modes see the load
         // direction s of `modes` (s·F, linear through a reversal).
         let load_sign = match friction {
-            FrictionMode::Slip => (normal_force / EVENT_FREE_LOAD_SMOOTHING).tanh(),
+            FrictionMode::EventFree => (normal_force / EVENT_FREE_LOAD_SMOOTHING).tanh(),
             _ => modes.load_sign,
         };
         let state = MeshState {
             flank_force: normal_force,
-            normal_force: load_sign * normal_force,
+            friction_load: load_sign * normal_force,
             load_sign,
             pitch_line_speed: kin.pitch_line_speed,
             sliding_speed: kin.sliding_speed,
@@ -343,8 +344,8 @@ where
         };
         let lever = g.friction_lever;
         let friction_moment = match friction {
-            FrictionMode::Slip if kin.sliding_speed == 0.0 => 0.0,
-            FrictionMode::Slip => {
+            FrictionMode::EventFree if kin.sliding_speed == 0.0 => 0.0,
+            FrictionMode::EventFree => {
                 self.friction.sliding_force(&state) * kin.sliding_speed.signum() * lever
             }
             FrictionMode::Forward => self.friction.sliding_force(&state) * lever,
@@ -390,7 +391,7 @@ mod tests {
 
     const MODES: MeshModes = MeshModes {
         flank: FlankMode::Drive,
-        friction: FrictionMode::Slip,
+        friction: FrictionMode::EventFree,
         load_sign: 1.0,
     };
     use approx::assert_relative_eq;
@@ -412,7 +413,7 @@ mod tests {
     #[typetag::serde(name = "test_mu")]
     impl FrictionLaw for Mu {
         fn sliding_force(&self, m: &MeshState) -> f64 {
-            self.0 * m.normal_force
+            self.0 * m.friction_load
         }
     }
     #[derive(Debug, Clone, Serialize, Deserialize)]

@@ -102,7 +102,7 @@ impl Din3990 {
     fn coefficient_held_at(&self, mesh: &MeshState, sum_velocity: f64, hold: f64) -> f64 {
         let g = &mesh.geometry;
         let b_mm = mesh.pair.face_width * 1e3;
-        let tangential = mesh.normal_force * mesh.pair.pressure_angle.cos();
+        let tangential = mesh.friction_load * mesh.pair.pressure_angle.cos();
         let w_bt = (self.load_factor * tangential / b_mm).max(150.0);
         // v = v_ΣC / (2 tan α_w cos α) is the reference-circle speed; clamp it at 50 m/s.
         let v_max = 100.0 * g.pressure_angle.tan() * mesh.pair.pressure_angle.cos();

@@ -46,7 +46,7 @@ impl MeshLosses {
     pub fn friction_force(&self, mesh: &MeshState, direction: f64) -> f64 {
         let p = &mesh.pair;
         let (k, i) = (p.kind_sign, p.base_radius_b / p.base_radius_a);
-        let torque = mesh.normal_force * p.base_radius_a;
+        let torque = mesh.friction_load * p.base_radius_a;
         let moment = match mesh.driving_wheel(direction) {
             WheelSide::A => {
                 let eta = self.a_to_b;

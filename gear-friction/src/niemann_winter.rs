@@ -66,7 +66,7 @@ impl NiemannWinter {
 
     /// μ_mz at sum velocity `sum_velocity` (m/s).
     pub fn coefficient_at(&self, mesh: &MeshState, sum_velocity: f64) -> f64 {
-        let line_load = mesh.normal_force.max(0.0) / (mesh.pair.face_width * 1e3);
+        let line_load = mesh.friction_load.max(0.0) / (mesh.pair.face_width * 1e3);
         let v_sum = sum_velocity.max(self.minimum_sum_velocity);
         let rho_mm = mesh.geometry.reduced_radius * 1e3;
         0.048

@@ -179,7 +179,7 @@ fn fixed_efficiency_both_power_directions() {
 #[test]
 fn loss_table_reproduces_lossy_gear_quadrants() {
     // τ_loss = (1 − η_mf1) τ_a + τ_bf1 when A drives: output referred to A = η τ_a − τ_bf1.
-    // (Slip mode sees s·F, s = tanh(F/F_h): at F ≈ 1 kN within 1e-9 of F.)
+    // (the EventFree mode sees s·F, s = tanh(F/F_s): at F ≈ 1 kN within 1e-9 of F.)
     let law = LossTable::new(vec![[0.0, 0.8, 0.7, 0.5, 0.3]]).unwrap();
     let e = worked(Box::new(law.clone()), 20.0, 10.0);
     let (t_in, t_out) = (-e.wheel_a.torque, e.wheel_b.torque / -2.0);
@@ -278,7 +278,7 @@ fn event_free_laws_dissipate_on_the_coast_flank() {
     ] {
         let e = worked_with_load_sign(law, -100.0, omega(), 1.0);
         assert!(
-            e.normal_force < 0.0 && e.mesh.normal_force > 0.0,
+            e.normal_force < 0.0 && e.mesh.friction_load > 0.0,
             "{:?}",
             e.mesh
         );
@@ -341,6 +341,6 @@ proptest! {
     fn regularized_is_continuous(speed in -1e-3f64..1e-3) {
         let law = Regularized::default();
         let (f0, f1) = (worked(Box::new(law), 50.0, speed), worked(Box::new(law), 50.0, speed + 1e-9));
-        prop_assert!((f0.friction_force - f1.friction_force).abs() < 1e-3 * f0.mesh.normal_force.max(1.0));
+        prop_assert!((f0.friction_force - f1.friction_force).abs() < 1e-3 * f0.mesh.friction_load.max(1.0));
     }
 }

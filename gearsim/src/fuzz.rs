@@ -140,7 +140,7 @@ pub fn law_evaluation(data: &[u8]) -> Result<(), String> {
             let direction = if sliding_speed < 0.0 { -1.0 } else { 1.0 };
             let mesh = MeshState {
                 flank_force,
-                normal_force: load_sign * flank_force,
+                friction_load: load_sign * flank_force,
                 load_sign,
                 pitch_line_speed,
                 sliding_speed,

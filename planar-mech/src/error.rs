@@ -14,6 +14,10 @@ pub enum ModelError {
     /// A body name is used twice (or is the reserved name `housing`).
     #[error("duplicate body name `{0}`")]
     DuplicateBody(String),
+    /// An element's name is taken: by another element or by a body (channels and errors name
+    /// elements and bodies alike, so each name is one thing).
+    #[error("duplicate element name `{0}`: another element or a body has it")]
+    DuplicateElement(String),
     /// A joint's parent or an element's body does not exist.
     #[error("`{owner}` refers to body `{name}`, which does not exist")]
     UnknownBody {

@@ -70,7 +70,7 @@ impl ModelBuilder {
         let mut names = std::collections::HashSet::new();
         for e in elements.iter_mut() {
             if !names.insert(e.name().to_string()) || tree.table.resolve("", e.name()).is_ok() {
-                return Err(ModelError::DuplicateBody(e.name().to_string()));
+                return Err(ModelError::DuplicateElement(e.name().to_string()));
             }
             e.bind(&tree.table)?;
         }

@@ -54,6 +54,34 @@ fn cycle_in_the_joint_tree() {
 }
 
 #[test]
+fn a_taken_element_name_is_a_duplicate_element_not_a_duplicate_body() {
+    let spring = |name: &str| RotationalSpringDamper::new(name, HOUSING, "s", 1e3, 1.0);
+    let mut m = ModelBuilder::new();
+    m.body(BodySpec::shaft("s", 1.0))
+        .element(spring("c"))
+        .element(spring("c"));
+    assert_eq!(
+        m.build().unwrap_err(),
+        ModelError::DuplicateElement("c".into())
+    );
+    let mut m = ModelBuilder::new();
+    m.body(BodySpec::shaft("s", 1.0)).element(spring("s"));
+    let e = m.build().unwrap_err();
+    assert_eq!(e, ModelError::DuplicateElement("s".into()));
+    assert_eq!(
+        e.to_string(),
+        "duplicate element name `s`: another element or a body has it"
+    );
+    let mut m = ModelBuilder::new();
+    m.body(BodySpec::shaft("s", 1.0))
+        .body(BodySpec::shaft("s", 1.0));
+    assert_eq!(
+        m.build().unwrap_err(),
+        ModelError::DuplicateBody("s".into())
+    );
+}
+
+#[test]
 fn unknown_element_body_and_negative_values() {
     let mut m = ModelBuilder::new();
     m.body(BodySpec::shaft("s", 1.0))

@@ -52,7 +52,7 @@ impl ForceElement for WheelBrake {
     fn bind(&mut self, bodies: &BodyTable) -> Result<(), ModelError> {
         self.torque.validate(&format!("{}.torque", self.name))?;
         require_positive(
-            &format!("{}.smoothing_speed", self.name),
+            format_args!("{}.smoothing_speed", self.name),
             self.smoothing_speed,
         )?;
         self.anchor = bodies.resolve(&self.name, &self.wheel)?;

@@ -48,7 +48,7 @@ impl SteeringParameters {
         require_non_negative(format_args!("{prefix}.trail"), self.trail)?;
         require_positive(format_args!("{prefix}.inertia"), self.inertia)?;
         require_non_negative(
-            &format!("{prefix}.tie_rod_stiffness"),
+            format_args!("{prefix}.tie_rod_stiffness"),
             self.tie_rod_stiffness,
         )?;
         require_non_negative(

@@ -14,12 +14,12 @@ pub struct MeshState {
     /// Signed normal force F, N: positive on the drive flank (A pushes B forwards).
     pub flank_force: f64,
     /// The load the friction acts with, s·F, N, where s = `load_sign` is the mesh's load
-    /// direction — a mode that flips only when s·F falls below −F_h (hysteresis). It equals
-    /// |F| except inside the band |F| < F_h around a load reversal, where it passes linearly
+    /// direction — a mode that flips only when s·F falls below −F_hys (hysteresis, 0.1 N by
+    /// default). It equals |F| except inside the band |F| < F_hys around a load reversal, where it passes linearly
     /// through zero (so friction ∝ load has no kink there).
-    pub normal_force: f64,
+    pub friction_load: f64,
     /// The mesh's load direction s: ±1 in the stick-slip modes; for event-free laws the soft
-    /// sign tanh(F/F_h) (`EVENT_FREE_LOAD_SMOOTHING`), so s·F ≈ |F| without a kink.
+    /// sign tanh(F/F_s) (F_s = `EVENT_FREE_LOAD_SMOOTHING`, 100 N), so s·F ≈ |F| without a kink.
     pub load_sign: f64,
     /// Pitch-line (rolling) speed v_w = r_wA (ω_A − θ̇), m/s, signed.
     pub pitch_line_speed: f64,

@@ -93,7 +93,7 @@ pub struct GearMeshSpec {
     /// starts stuck within ±w_small; sliding ends at the zero crossing.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub speed_threshold: Option<f64>,
-    /// Hysteresis F_h of the load direction, N (default: the element's, 0.1).
+    /// Hysteresis F_hys of the load direction, N (default: the element's, 0.1).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub load_threshold: Option<f64>,
 }

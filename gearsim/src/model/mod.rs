@@ -161,7 +161,7 @@ impl LoadedModel {
     fn model_error(&self, e: &ModelError) -> GearsimError {
         let owner = match e {
             ModelError::InvalidParameter(p) => p.field.as_str(),
-            ModelError::DuplicateBody(name) => name.as_str(),
+            ModelError::DuplicateBody(name) | ModelError::DuplicateElement(name) => name.as_str(),
             ModelError::UnknownBody { owner, .. } => owner.as_str(),
             ModelError::Cycle(bodies) => bodies.first().map_or("", String::as_str),
             ModelError::Gear { element, .. } | ModelError::InvalidElement { element, .. } => {

@@ -21,7 +21,7 @@ use crate::tree::{Anchor, BodyTable};
 ///   relative rotation ω_A − ω_B ([`StickSlip`]); while stuck the friction moment is the lock
 ///   moment solved with the accelerations (the tearing variable s_a of the paper);
 /// - with stiction, also the load direction s = ±1 (which wheel drives):
-///   it flips when s·F falls below −F_h (hysteresis `load_threshold`, default 0.1 N), so the
+///   it flips when s·F falls below −F_hys (hysteresis `load_threshold`, default 0.1 N), so the
 ///   friction ∝ load passes through a load reversal without a kink.
 #[derive(Debug)]
 pub struct GearMesh<F = dyn FrictionLaw, S = dyn StiffnessLaw, E = dyn ForcingError>
@@ -111,7 +111,7 @@ where
         self
     }
 
-    /// Sets the hysteresis F_h (N) of the load direction (default 0.1 N).
+    /// Sets the hysteresis F_hys (N) of the load direction (default 0.1 N).
     pub fn with_load_threshold(mut self, load_threshold: f64) -> Self {
         self.load_threshold = load_threshold;
         self
@@ -169,7 +169,7 @@ where
                 FrictionMode::Stuck(ctx.lock_moment)
             }
             (Some(Delegated::Held), _) => FrictionMode::Stuck(0.0),
-            (None, None) => FrictionMode::Slip,
+            (None, None) => FrictionMode::EventFree,
         };
         let modes = MeshModes {
             flank: self.flank,
@@ -363,7 +363,7 @@ where
             i += 2;
         }
         if self.load_sign.is_some() {
-            out[i] = e.mesh.normal_force + self.load_threshold; // s·F + F_h
+            out[i] = e.mesh.friction_load + self.load_threshold; // s·F + F_hys
         }
     }
 
@@ -379,7 +379,7 @@ where
         }
         if let Some(s) = self.load_sign {
             let e = self.evaluate(ctx).ok()?;
-            if e.mesh.normal_force <= -self.load_threshold * (1.0 - 1e-9) {
+            if e.mesh.friction_load <= -self.load_threshold * (1.0 - 1e-9) {
                 self.load_sign = Some(-s);
                 changed = Some("load reversed");
             }
