@@ -2,34 +2,16 @@
 //! prints defaults that parse back, `check` and `run` work on model files in JSON and TOML,
 //! and every kind of bad model file gives exit code 2 with `file:line:column: field …`.
 
+mod common;
+
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Command;
 
 use gear_core::FrictionLaw;
 // Link the law crates, whose typetag registrations the templates are parsed back with.
+use common::{gearsim, stderr, stdout, temp_dir};
 use gear_forcing as _;
 use gear_friction as _;
-
-fn gearsim(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_gearsim"))
-        .args(args)
-        .output()
-        .expect("cannot start gearsim")
-}
-
-fn stdout(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stdout).into_owned()
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
-fn temp_dir(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("gearsim-cli-{}-{name}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
 
 /// A 20/40 spur pair on bearings (module 2 mm: a₀ = 60 mm), a drive torque on the pinion and
 /// a viscous load on the wheel.

@@ -5,21 +5,13 @@
 //! whose cases do run in parallel, are run by `gearsim sweep` with `RAYON_NUM_THREADS=1` and
 //! `=2` in `sweep.rs`.
 
-use std::path::{Path, PathBuf};
+mod common;
 
+use std::path::Path;
+
+use common::model_files;
 use gearsim::model::LoadedModel;
-use gearsim::source::{Format, Source};
-
-fn model_files(dir: &Path, out: &mut Vec<PathBuf>) {
-    for entry in std::fs::read_dir(dir).unwrap() {
-        let path = entry.unwrap().path();
-        if path.is_dir() {
-            model_files(&path, out);
-        } else if Format::of(&path).is_some() {
-            out.push(path);
-        }
-    }
-}
+use gearsim::source::Source;
 
 /// The CSV bytes of a run of `model` on a pool of `threads` threads.
 fn csv(model: &LoadedModel, threads: usize, path: &Path) -> Vec<u8> {
@@ -38,9 +30,7 @@ fn csv(model: &LoadedModel, threads: usize, path: &Path) -> Vec<u8> {
 fn every_shipped_model_reruns_byte_for_byte_on_one_and_two_threads() {
     stribeck_friction::link();
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples/models");
-    let mut files = vec![];
-    model_files(&dir, &mut files);
-    files.sort();
+    let files = model_files(&dir);
     assert!(files.len() >= 30, "{files:?}");
     let out = std::env::temp_dir().join(format!("gearsim-determinism-{}", std::process::id()));
     std::fs::create_dir_all(&out).unwrap();

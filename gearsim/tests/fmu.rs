@@ -2,28 +2,13 @@
 //! with the FMI 2.0 schema types, and located errors for a model file whose `fmu` section
 //! does not fit its model. The FMU in an importer is tested by FMPy (fmu/tests/).
 
+mod common;
+
 use std::io::Read;
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::path::Path;
 
+use common::{gearsim, repo, temp_dir};
 use fmi_schema::fmi2::{Causality, Fmi2ModelDescription, ScalarVariableElement};
-
-fn gearsim(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_gearsim"))
-        .args(args)
-        .output()
-        .expect("gearsim runs")
-}
-
-fn repo() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
-}
-
-fn temp(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("gearsim-fmu-{}-{name}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
 
 /// The entry `name` of the zip archive `fmu`.
 fn entry(fmu: &Path, name: &str) -> Vec<u8> {
@@ -36,7 +21,7 @@ fn entry(fmu: &Path, name: &str) -> Vec<u8> {
 
 #[test]
 fn the_car_fmu_holds_its_description_binary_and_model() {
-    let dir = temp("car");
+    let dir = temp_dir("car");
     let (model, binary, fmu) = (
         repo().join("examples/models/fmu/tvd_car.json"),
         dir.join("lib.so"),
@@ -112,7 +97,7 @@ fn the_car_fmu_holds_its_description_binary_and_model() {
 
 /// `gearsim fmu` of the car file with `edit` applied to its JSON: the exit code and stderr.
 fn export_edited(name: &str, edit: impl FnOnce(&mut serde_json::Value)) -> (i32, String) {
-    let dir = temp(name);
+    let dir = temp_dir(name);
     let text = std::fs::read_to_string(repo().join("examples/models/fmu/tvd_car.json")).unwrap();
     let mut value: serde_json::Value = serde_json::from_str(&text).unwrap();
     edit(&mut value);
@@ -179,7 +164,7 @@ fn a_section_that_does_not_fit_the_model_is_a_located_error() {
 #[test]
 fn a_missing_binary_is_named() {
     // A --binary that cannot be read is wrong input (exit code 2).
-    let dir = temp("binary");
+    let dir = temp_dir("binary");
     let model = repo().join("examples/models/fmu/spur_gear.json");
     let missing = dir.join("missing.so");
     let out = gearsim(&[

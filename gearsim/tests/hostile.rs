@@ -5,29 +5,17 @@
 //! within 1 s naming the field, a run within 10 s; special and oversized files refused unread
 //! within 1 s; `--wall-limit` stopping a long run.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod common;
+
+use std::path::Path;
+use std::process::Command;
 use std::time::Instant;
 
+use common::{examples_model, gearsim, temp_dir};
 use serde_json::{json, Value};
 
-fn gearsim(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_gearsim"))
-        .args(args)
-        .output()
-        .expect("cannot start gearsim")
-}
-
-fn temp_dir(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("gearsim-hostile-{}-{name}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
 fn shipped(name: &str) -> Value {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../examples/models")
-        .join(name);
+    let path = examples_model(name);
     serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
 }
 

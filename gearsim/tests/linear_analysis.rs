@@ -4,10 +4,11 @@
 //! against the speed where a slow run-up's order-1 wheel torque peaks; and the three
 //! commands' files and errors.
 
-use std::f64::consts::TAU;
-use std::path::Path;
-use std::process::Command;
+mod common;
 
+use std::f64::consts::TAU;
+
+use common::{examples_model, gearsim};
 use gearsim::analysis::{self, CampbellOptions};
 use gearsim::model::LoadedModel;
 use gearsim::source::Format;
@@ -15,11 +16,7 @@ use gearsim::study::signal::{order_amplitude, Uniform};
 use planar_mech::linear::ModalOptions;
 
 fn shipped(path: &str) -> String {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../examples/models")
-        .join(path)
-        .to_string_lossy()
-        .into_owned()
+    examples_model(path).to_string_lossy().into_owned()
 }
 
 /// The spectrum's largest peak (Hz) of `signal` over from ≤ t ≤ to, searched between `low`
@@ -156,13 +153,6 @@ fn the_pinion_order_peaks_where_the_campbell_diagram_crosses_it_with_the_driveli
         "crossing {} m/s, peak at {at} m/s",
         crossing.speed
     );
-}
-
-fn gearsim(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_gearsim"))
-        .args(args)
-        .output()
-        .unwrap()
 }
 
 #[test]

@@ -5,35 +5,14 @@
 //! result, and a run killed while it writes a CSV or a MAT file leaves the complete previous
 //! result or none.
 
+mod common;
+
 use std::os::unix::process::ExitStatusExt;
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::path::Path;
+use std::process::Command;
 
+use common::{examples_model, gearsim, ok, temp_dir};
 use gearsim::result::{read_result, Provenance};
-
-fn gearsim(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_gearsim"))
-        .args(args)
-        .output()
-        .expect("cannot start gearsim")
-}
-
-fn temp_dir(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("gearsim-results-{}-{name}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
-fn ok(o: &Output) -> String {
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    String::from_utf8_lossy(&o.stdout).into_owned()
-}
-
-fn examples_model(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../examples/models")
-        .join(name)
-}
 
 #[test]
 fn rerunning_the_embedded_model_reproduces_the_result_bit_for_bit() {

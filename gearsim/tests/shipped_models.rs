@@ -1,30 +1,20 @@
 //! Every shipped model file (`examples/models/**/*.json|toml`) parses and builds, and its
 //! resolved form (defaults written out) parses and builds to the same channels.
 
-use std::path::{Path, PathBuf};
+mod common;
 
+use std::path::Path;
+
+use common::model_files;
 use gearsim::model::LoadedModel;
 use gearsim::source::Format;
-
-fn model_files(dir: &Path, out: &mut Vec<PathBuf>) {
-    for entry in std::fs::read_dir(dir).unwrap() {
-        let path = entry.unwrap().path();
-        if path.is_dir() {
-            model_files(&path, out);
-        } else if Format::of(&path).is_some() {
-            out.push(path);
-        }
-    }
-}
 
 #[test]
 fn every_shipped_model_file_builds_and_resolves() {
     // Some files use the plugin law of the example plugin crate.
     stribeck_friction::link();
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples/models");
-    let mut files = vec![];
-    model_files(&dir, &mut files);
-    files.sort();
+    let files = model_files(&dir);
     assert!(files.len() >= 12, "{files:?}");
     for file in &files {
         let loaded = LoadedModel::read(file).unwrap_or_else(|e| panic!("{e}"));

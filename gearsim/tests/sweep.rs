@@ -2,29 +2,11 @@
 //! miniature) and for shards run as separate processes and merged; a failing case is recorded and the study finishes; re-running skips
 //! finished cases; bad study files are placed errors with exit code 2.
 
+mod common;
+
+use common::{gearsim_on_threads, ok, temp_dir};
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn gearsim(args: &[&str], threads: Option<usize>) -> Output {
-    let mut cmd = Command::new(env!("CARGO_BIN_EXE_gearsim"));
-    cmd.args(args);
-    if let Some(n) = threads {
-        cmd.env("RAYON_NUM_THREADS", n.to_string());
-    }
-    cmd.output().expect("cannot start gearsim")
-}
-
-fn ok(o: &Output) -> String {
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    String::from_utf8_lossy(&o.stdout).into_owned()
-}
-
-fn temp_dir(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("gearsim-sweep-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
+use std::process::Command;
 
 /// A mass on a spring-damper to the housing, released from 0.1 rad.
 const OSCILLATOR: &str = r#"{
@@ -84,7 +66,7 @@ fn table(dir: &Path) -> String {
 fn the_table_is_the_same_for_any_thread_count_and_failures_are_recorded() {
     let (study, dir) = setup("threads");
     let (one, two) = (dir.join("one"), dir.join("two"));
-    let report = ok(&gearsim(
+    let report = ok(&gearsim_on_threads(
         &[
             "sweep",
             study.to_str().unwrap(),
@@ -97,7 +79,7 @@ fn the_table_is_the_same_for_any_thread_count_and_failures_are_recorded() {
         report.contains("9 of 9 cases (+ 3 of 3 baselines), 3 failed"),
         "{report}"
     );
-    ok(&gearsim(
+    ok(&gearsim_on_threads(
         &[
             "sweep",
             study.to_str().unwrap(),
@@ -151,7 +133,7 @@ fn the_table_is_the_same_for_any_thread_count_and_failures_are_recorded() {
     assert!(one.join("map.png").exists() && one.join("lines.svg").exists());
 
     // Re-running into the same directory runs nothing and writes the same table.
-    let again = ok(&gearsim(
+    let again = ok(&gearsim_on_threads(
         &[
             "sweep",
             study.to_str().unwrap(),
@@ -168,7 +150,7 @@ fn the_table_is_the_same_for_any_thread_count_and_failures_are_recorded() {
 fn shards_run_as_separate_processes_merge_to_the_single_run() {
     let (study, dir) = setup("shards");
     let whole = dir.join("whole");
-    ok(&gearsim(
+    ok(&gearsim_on_threads(
         &[
             "sweep",
             study.to_str().unwrap(),
@@ -208,7 +190,7 @@ fn shards_run_as_separate_processes_merge_to_the_single_run() {
     let mut args = vec!["sweep", "merge"];
     args.extend(shards.iter().map(|s| s.to_str().unwrap()));
     args.extend(["--out", merged.to_str().unwrap()]);
-    ok(&gearsim(&args, None));
+    ok(&gearsim_on_threads(&args, None));
     assert_eq!(table(&merged), table(&whole));
     assert!(merged.join("map.png").exists());
 }
@@ -217,7 +199,7 @@ fn bad(study: &str, line: usize, field: &str, message: &str) {
     let (path, _) = setup("bad");
     std::fs::write(&path, study).unwrap();
     let out = path.with_file_name("out");
-    let o = gearsim(
+    let o = gearsim_on_threads(
         &[
             "sweep",
             path.to_str().unwrap(),
@@ -297,7 +279,7 @@ fn every_shipped_study_gives_the_same_table_on_one_and_two_threads() {
             let target = out(n);
             let mut args = args.to_vec();
             args.push(target.to_str().unwrap());
-            ok(&gearsim(&args, Some(n)));
+            ok(&gearsim_on_threads(&args, Some(n)));
         }
         assert_eq!(table(&out(1)), table(&out(2)), "{}", path.display());
     }
