@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{gearsim_on_threads, ok, temp_dir};
+use common::{empty_temp_dir, gearsim_on_threads, ok};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -38,7 +38,7 @@ const STUDY: &str = r#"{
 }"#;
 
 fn setup(name: &str) -> (PathBuf, PathBuf) {
-    let dir = temp_dir(name);
+    let dir = empty_temp_dir(name);
     std::fs::write(dir.join("oscillator.json"), OSCILLATOR).unwrap();
     std::fs::write(dir.join("study.json"), STUDY).unwrap();
     (dir.join("study.json"), dir)
@@ -252,7 +252,7 @@ fn bad_study_files_name_the_field() {
 #[test]
 fn every_shipped_study_gives_the_same_table_on_one_and_two_threads() {
     let studies = Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples/studies");
-    let dir = temp_dir("shipped");
+    let dir = empty_temp_dir("shipped");
     for entry in std::fs::read_dir(&studies).unwrap() {
         let path = entry.unwrap().path();
         let text = std::fs::read_to_string(&path).unwrap();

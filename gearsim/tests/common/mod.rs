@@ -40,12 +40,19 @@ pub fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
 
-/// An empty folder `gearsim-<test binary>-<process id>-<name>` under the system's temporary
-/// folder (whatever an earlier run left there removed).
+/// The folder `gearsim-<test binary>-<process id>-<name>` under the system's temporary
+/// folder, created if missing (tests running in parallel may share it).
 pub fn temp_dir(name: &str) -> PathBuf {
     let test = env!("CARGO_CRATE_NAME");
     let dir = std::env::temp_dir().join(format!("gearsim-{test}-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// [`temp_dir`] emptied of whatever an earlier run with the same process id left there.
+pub fn empty_temp_dir(name: &str) -> PathBuf {
+    let dir = temp_dir(name);
+    std::fs::remove_dir_all(&dir).unwrap();
     std::fs::create_dir_all(&dir).unwrap();
     dir
 }
