@@ -79,6 +79,139 @@ pub(crate) struct Tree {
     pub table: BodyTable,
 }
 
+/// Checks one body's numbers, joint, initial state and motions; the error names the field.
+fn validate_spec(s: &BodySpec) -> Result<(), ModelError> {
+    for (field, v) in [("mass", s.mass), ("inertia", s.inertia)] {
+        if !(v.is_finite() && v >= 0.0) {
+            return Err(
+                InvalidParameter::new(format!("{}.{field}", s.name), v, "finite and >= 0").into(),
+            );
+        }
+    }
+    let o = s.joint.offset();
+    require_finite(format_args!("{}.joint.offset[0]", s.name), o.x)?;
+    require_finite(format_args!("{}.joint.offset[1]", s.name), o.y)?;
+    match &s.joint {
+        Joint::Prismatic { axis, .. } => {
+            let n = Vector2::new(axis[0], axis[1]).norm();
+            if !(n.is_finite() && n > 0.0) {
+                return Err(InvalidParameter::new(
+                    format!("{}.joint.axis", s.name),
+                    n,
+                    "a finite non-zero vector",
+                )
+                .into());
+            }
+        }
+        Joint::Rigid { angle, .. } => {
+            require_finite(format_args!("{}.joint.angle", s.name), *angle)?;
+        }
+        _ => {}
+    }
+    let dofs = s.joint.dofs();
+    for (field, v) in [
+        ("initial_position", &s.initial_position),
+        ("initial_speed", &s.initial_speed),
+    ] {
+        if v.len() > dofs {
+            return Err(InvalidParameter::new(
+                format!("{}.{field}", s.name),
+                v.len() as f64,
+                "at most one value per joint coordinate",
+            )
+            .into());
+        }
+        for (k, x) in v.iter().enumerate() {
+            require_finite(format_args!("{}.{field}[{k}]", s.name), *x)?;
+        }
+    }
+    if s.motion.len() > dofs {
+        return Err(InvalidParameter::new(
+            format!("{}.motion", s.name),
+            s.motion.len() as f64,
+            "at most one motion per joint coordinate",
+        )
+        .into());
+    }
+    for (k, m) in s.motion.iter().enumerate() {
+        match m {
+            Motion::Free => {}
+            Motion::Position { signal }
+            | Motion::Speed { signal }
+            | Motion::Acceleration { signal } => {
+                signal.validate(&format!("{}.motion[{k}].signal", s.name))?
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The index of each body's parent (`None`: the housing); an unknown parent is an error of
+/// the body's joint.
+fn parent_indices(
+    specs: &[BodySpec],
+    by_name: &HashMap<&str, usize>,
+) -> Result<Vec<Option<usize>>, ModelError> {
+    let mut parent_of = Vec::with_capacity(specs.len());
+    for s in specs {
+        parent_of.push(if s.parent == HOUSING {
+            None
+        } else {
+            Some(
+                *by_name
+                    .get(s.parent.as_str())
+                    .ok_or_else(|| ModelError::UnknownBody {
+                        owner: format!("{}.joint", s.name),
+                        name: s.parent.clone(),
+                    })?,
+            )
+        });
+    }
+    Ok(parent_of)
+}
+
+/// The bodies in an order in which every parent comes before its children (depth first); a
+/// body met twice on the current path closes a cycle, which is the error.
+fn depth_first_order(
+    specs: &[BodySpec],
+    parent_of: &[Option<usize>],
+) -> Result<Vec<usize>, ModelError> {
+    let mut order = Vec::with_capacity(specs.len());
+    let mut state = vec![0u8; specs.len()]; // 0 new, 1 on path, 2 done
+    for start in 0..specs.len() {
+        let mut path = vec![];
+        let mut i = start;
+        loop {
+            match state[i] {
+                2 => break,
+                1 => {
+                    let pos = path.iter().position(|&p| p == i).unwrap_or(0);
+                    return Err(ModelError::Cycle(
+                        path[pos..]
+                            .iter()
+                            .map(|&p: &usize| specs[p].name.clone())
+                            .collect(),
+                    ));
+                }
+                _ => {}
+            }
+            state[i] = 1;
+            path.push(i);
+            match parent_of[i] {
+                Some(p) => i = p,
+                None => break,
+            }
+        }
+        for &p in path.iter().rev() {
+            if state[p] != 2 {
+                state[p] = 2;
+                order.push(p);
+            }
+        }
+    }
+    Ok(order)
+}
+
 impl Tree {
     /// The name of every joint coordinate, in coordinate order: `<body>.angle` (revolute, the
     /// angle relative to the parent), `<body>.s` (prismatic), `<body>.x`, `<body>.y`,
@@ -115,121 +248,10 @@ impl Tree {
             if s.name == HOUSING || by_name.insert(&s.name, i).is_some() {
                 return Err(ModelError::DuplicateBody(s.name.clone()));
             }
-            for (field, v) in [("mass", s.mass), ("inertia", s.inertia)] {
-                if !(v.is_finite() && v >= 0.0) {
-                    return Err(InvalidParameter::new(
-                        format!("{}.{field}", s.name),
-                        v,
-                        "finite and >= 0",
-                    )
-                    .into());
-                }
-            }
-            let o = s.joint.offset();
-            require_finite(format_args!("{}.joint.offset[0]", s.name), o.x)?;
-            require_finite(format_args!("{}.joint.offset[1]", s.name), o.y)?;
-            match &s.joint {
-                Joint::Prismatic { axis, .. } => {
-                    let n = Vector2::new(axis[0], axis[1]).norm();
-                    if !(n.is_finite() && n > 0.0) {
-                        return Err(InvalidParameter::new(
-                            format!("{}.joint.axis", s.name),
-                            n,
-                            "a finite non-zero vector",
-                        )
-                        .into());
-                    }
-                }
-                Joint::Rigid { angle, .. } => {
-                    require_finite(format_args!("{}.joint.angle", s.name), *angle)?;
-                }
-                _ => {}
-            }
-            let dofs = s.joint.dofs();
-            for (field, v) in [
-                ("initial_position", &s.initial_position),
-                ("initial_speed", &s.initial_speed),
-            ] {
-                if v.len() > dofs {
-                    return Err(InvalidParameter::new(
-                        format!("{}.{field}", s.name),
-                        v.len() as f64,
-                        "at most one value per joint coordinate",
-                    )
-                    .into());
-                }
-                for (k, x) in v.iter().enumerate() {
-                    require_finite(format_args!("{}.{field}[{k}]", s.name), *x)?;
-                }
-            }
-            if s.motion.len() > dofs {
-                return Err(InvalidParameter::new(
-                    format!("{}.motion", s.name),
-                    s.motion.len() as f64,
-                    "at most one motion per joint coordinate",
-                )
-                .into());
-            }
-            for (k, m) in s.motion.iter().enumerate() {
-                match m {
-                    Motion::Free => {}
-                    Motion::Position { signal }
-                    | Motion::Speed { signal }
-                    | Motion::Acceleration { signal } => {
-                        signal.validate(&format!("{}.motion[{k}].signal", s.name))?
-                    }
-                }
-            }
+            validate_spec(s)?;
         }
-        let mut parent_of = Vec::with_capacity(specs.len());
-        for s in specs {
-            parent_of.push(if s.parent == HOUSING {
-                None
-            } else {
-                Some(
-                    *by_name
-                        .get(s.parent.as_str())
-                        .ok_or_else(|| ModelError::UnknownBody {
-                            owner: format!("{}.joint", s.name),
-                            name: s.parent.clone(),
-                        })?,
-                )
-            });
-        }
-        // Depth-first ordering; a body visited twice on the current path closes a cycle.
-        let mut order = Vec::with_capacity(specs.len());
-        let mut state = vec![0u8; specs.len()]; // 0 new, 1 on path, 2 done
-        for start in 0..specs.len() {
-            let mut path = vec![];
-            let mut i = start;
-            loop {
-                match state[i] {
-                    2 => break,
-                    1 => {
-                        let pos = path.iter().position(|&p| p == i).unwrap_or(0);
-                        return Err(ModelError::Cycle(
-                            path[pos..]
-                                .iter()
-                                .map(|&p: &usize| specs[p].name.clone())
-                                .collect(),
-                        ));
-                    }
-                    _ => {}
-                }
-                state[i] = 1;
-                path.push(i);
-                match parent_of[i] {
-                    Some(p) => i = p,
-                    None => break,
-                }
-            }
-            for &p in path.iter().rev() {
-                if state[p] != 2 {
-                    state[p] = 2;
-                    order.push(p);
-                }
-            }
-        }
+        let parent_of = parent_indices(specs, &by_name)?;
+        let order = depth_first_order(specs, &parent_of)?;
         let mut new_index = vec![0; specs.len()];
         for (new, &old) in order.iter().enumerate() {
             new_index[old] = new;
