@@ -237,7 +237,7 @@ pub fn run(
         )?;
         let y = N_VNew_Serial(n as sunindextype, ctx);
         slice(y).copy_from_slice(&x);
-        let mut mem = CVodeCreate(CV_BDF, ctx);
+        let mem = CVodeCreate(CV_BDF, ctx);
         check(CVodeInit(mem, Some(rhs), 0.0, y), "CVodeInit")?;
         check(CVodeSStolerances(mem, rtol, atol), "CVodeSStolerances")?;
         check(
@@ -245,39 +245,16 @@ pub fn run(
             "CVodeSetUserData",
         )?;
         check(CVodeSetMaxNumSteps(mem, 10_000_000), "CVodeSetMaxNumSteps")?;
-        let (matrix, solver) = match linear {
-            Linear::Dense => {
-                let a = SUNDenseMatrix(n as sunindextype, n as sunindextype, ctx);
-                (a, SUNLinSol_Dense(y, a, ctx))
-            }
-            Linear::Klu => {
-                let nnz = user.pattern.as_ref().map_or(0, |p| p.entries());
-                let a = SUNSparseMatrix(
-                    n as sunindextype,
-                    n as sunindextype,
-                    nnz as sunindextype,
-                    CSC_MAT as c_int,
-                    ctx,
-                );
-                (a, SUNLinSol_KLU(y, a, ctx))
-            }
-        };
-        check(
-            CVodeSetLinearSolver(mem, solver, matrix),
-            "CVodeSetLinearSolver",
-        )?;
-        if linear == Linear::Klu {
-            check(CVodeSetJacFn(mem, Some(sparse_jacobian)), "CVodeSetJacFn")?;
-        }
+        let nnz = user.pattern.as_ref().map_or(0, |p| p.entries());
+        let (matrix, solver) = linear_solver(mem, y, n, linear, nnz, ctx)?;
         if roots > 0 {
             check(
                 CVodeRootInit(mem, roots as c_int, Some(guards)),
                 "CVodeRootInit",
             )?;
         }
-        let mut k = 0;
         sample(&mut user.dynamics, 0.0, &x);
-        k += 1;
+        let mut k = 1;
         let mut t = 0.0;
         let mut result = Ok(());
         while k <= count {
@@ -295,16 +272,9 @@ pub fn run(
             }
             let state = slice(y);
             while k <= count && grid(k) <= t {
-                // Grid points are reached exactly (tout) or passed by a stop: interpolate.
-                let tk = grid(k);
-                if tk == t {
-                    sample(&mut user.dynamics, tk, state);
-                } else {
-                    let v = N_VNew_Serial(n as sunindextype, ctx);
-                    CVodeGetDky(mem, tk, 0, v);
-                    sample(&mut user.dynamics, tk, slice(v));
-                    N_VDestroy(v);
-                }
+                sample_at(mem, (grid(k), t), state, ctx, &mut |tk, x| {
+                    sample(&mut user.dynamics, tk, x)
+                });
                 k += 1;
             }
             let restart = match flag {
@@ -327,13 +297,78 @@ pub fn run(
         add_counters(mem, &mut counts);
         counts.rhs = user.rhs;
         counts.guard_calls = user.guard_calls;
-        CVodeFree(&mut mem);
-        SUNLinSolFree(solver);
-        SUNMatDestroy(matrix);
-        N_VDestroy(y);
-        SUNContext_Free(&mut ctx);
+        free(mem, (matrix, solver), y, ctx);
         result.map(|_| counts)
     }
+}
+
+/// The dense or KLU linear solver of `linear` (KLU with `nnz` entries and our Jacobian on the
+/// model's pattern) set on `mem`; returns the matrix and the solver to free.
+unsafe fn linear_solver(
+    mem: *mut c_void,
+    y: N_Vector,
+    n: usize,
+    linear: Linear,
+    nnz: usize,
+    ctx: SUNContext,
+) -> Result<(SUNMatrix, SUNLinearSolver), String> {
+    let (matrix, solver) = match linear {
+        Linear::Dense => {
+            let a = SUNDenseMatrix(n as sunindextype, n as sunindextype, ctx);
+            (a, SUNLinSol_Dense(y, a, ctx))
+        }
+        Linear::Klu => {
+            let a = SUNSparseMatrix(
+                n as sunindextype,
+                n as sunindextype,
+                nnz as sunindextype,
+                CSC_MAT as c_int,
+                ctx,
+            );
+            (a, SUNLinSol_KLU(y, a, ctx))
+        }
+    };
+    check(
+        CVodeSetLinearSolver(mem, solver, matrix),
+        "CVodeSetLinearSolver",
+    )?;
+    if linear == Linear::Klu {
+        check(CVodeSetJacFn(mem, Some(sparse_jacobian)), "CVodeSetJacFn")?;
+    }
+    Ok((matrix, solver))
+}
+
+/// Samples grid time `tk` of a step that reached `t` (`state`): the state itself when the
+/// grid point was reached exactly (tout), CVODE's interpolant where a stop passed it.
+unsafe fn sample_at(
+    mem: *mut c_void,
+    (tk, t): (f64, f64),
+    state: &[f64],
+    ctx: SUNContext,
+    sample: &mut dyn FnMut(f64, &[f64]),
+) {
+    if tk == t {
+        sample(tk, state);
+    } else {
+        let v = N_VNew_Serial(state.len() as sunindextype, ctx);
+        CVodeGetDky(mem, tk, 0, v);
+        sample(tk, slice(v));
+        N_VDestroy(v);
+    }
+}
+
+/// Frees what [`run`] created.
+unsafe fn free(
+    mut mem: *mut c_void,
+    (matrix, solver): (SUNMatrix, SUNLinearSolver),
+    y: N_Vector,
+    mut ctx: SUNContext,
+) {
+    CVodeFree(&mut mem);
+    SUNLinSolFree(solver);
+    SUNMatDestroy(matrix);
+    N_VDestroy(y);
+    SUNContext_Free(&mut ctx);
 }
 
 /// Adds CVODE's counters (reset by `CVodeReInit`) to `counts`.
