@@ -255,13 +255,29 @@ fn kill_while_writing(format: &str, delays_ms: &[u64]) -> usize {
         }
         assert_eq!(status.signal(), Some(9), "{status:?}");
         killed_while_writing += usize::from(writing);
+        // The previous result, none, or — killed after its rename, before it exited — the
+        // complete new one (a MAT file differs from the previous only by the wall time in its
+        // embedded provenance); never a torn one.
         match std::fs::read(&result) {
-            Ok(now) => assert!(now == previous, "{format}: a torn or changed result"),
+            Ok(now) if now == previous => {}
+            Ok(now) => {
+                assert!(
+                    format == "mat" && complete_like(&now, &previous),
+                    "{format}: a torn result ({} bytes, the previous {})",
+                    now.len(),
+                    previous.len()
+                );
+                previous = now;
+            }
             Err(e) => assert_eq!(e.kind(), std::io::ErrorKind::NotFound),
         }
-        // A CSV's provenance is the previous one or none, never a new one beside the old CSV.
+        // A CSV's provenance is the previous one, none, or a complete new one.
         if let Ok(now) = std::fs::read(&side) {
-            assert_eq!(Some(now), previous_side, "{format}: a changed sidecar");
+            if Some(&now) != previous_side.as_ref() {
+                serde_json::from_slice::<serde_json::Value>(&now)
+                    .unwrap_or_else(|e| panic!("{format}: a torn sidecar: {e}"));
+                previous_side = Some(now);
+            }
         }
         for e in std::fs::read_dir(&dir).unwrap() {
             let name = e.unwrap().file_name();
@@ -271,6 +287,17 @@ fn kill_while_writing(format: &str, delays_ms: &[u64]) -> usize {
         }
     }
     killed_while_writing
+}
+
+/// A MAT result as long as `previous` to within its provenance's new wall time and with the
+/// same bytes before its provenance matrix (header, names, data): the complete result of the
+/// same run.
+fn complete_like(now: &[u8], previous: &[u8]) -> bool {
+    let marker = b"provenance\0";
+    let Some(data) = previous.windows(marker.len()).rposition(|w| w == marker) else {
+        return false;
+    };
+    now.len().abs_diff(previous.len()) < 64 && now.len() > data && now[..data] == previous[..data]
 }
 
 #[test]
