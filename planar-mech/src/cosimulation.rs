@@ -333,12 +333,11 @@ struct Saved<S> {
     system: Dynamics,
     recorder: Recorder,
     stops: Vec<f64>,
-    at: f64,
-    pending: Pending,
-    inputs: Vec<f64>,
+    position: Position,
 }
 
 /// Where the worker's session is.
+#[derive(Clone)]
 struct Position {
     /// The communication point reached, s.
     at: f64,
@@ -394,9 +393,7 @@ impl SolverLoop for Session<'_> {
                             system: system.borrow().clone(),
                             recorder: self.recorder.clone(),
                             stops: self.stops.clone(),
-                            at: position.at,
-                            pending: position.pending,
-                            inputs: position.inputs.clone(),
+                            position: position.clone(),
                         },
                     );
                     Ok(())
@@ -409,10 +406,8 @@ impl SolverLoop for Session<'_> {
                         self.recorder = s.recorder.clone();
                         self.stops = s.stops.clone();
                         position = Position {
-                            at: s.at,
-                            pending: s.pending,
-                            inputs: s.inputs.clone(),
                             failed: None,
+                            ..s.position.clone()
                         };
                         Ok(())
                     }
