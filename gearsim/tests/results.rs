@@ -291,13 +291,16 @@ fn kill_while_writing(format: &str, delays_ms: &[u64]) -> usize {
 
 /// A MAT result as long as `previous` to within its provenance's new wall time and with the
 /// same bytes before its provenance matrix (header, names, data): the complete result of the
-/// same run.
+/// same run. The provenance matrix starts with a 20-byte MAT v4 header (type, rows, columns,
+/// imaginary flag, name length) whose column count is the text's length, so it is left out.
 fn complete_like(now: &[u8], previous: &[u8]) -> bool {
+    const MATRIX_HEADER: usize = 20;
     let marker = b"provenance\0";
-    let Some(data) = previous.windows(marker.len()).rposition(|w| w == marker) else {
+    let Some(name) = previous.windows(marker.len()).rposition(|w| w == marker) else {
         return false;
     };
-    now.len().abs_diff(previous.len()) < 64 && now.len() > data && now[..data] == previous[..data]
+    let data = name.saturating_sub(MATRIX_HEADER);
+    now.len().abs_diff(previous.len()) < 64 && now.len() > name && now[..data] == previous[..data]
 }
 
 #[test]
