@@ -5,35 +5,14 @@
 //! result, and a run killed while it writes a CSV or a MAT file leaves the complete previous
 //! result or none.
 
+mod common;
+
 use std::os::unix::process::ExitStatusExt;
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::path::Path;
+use std::process::Command;
 
+use common::{examples_model, gearsim, ok, temp_dir};
 use gearsim::result::{read_result, Provenance};
-
-fn gearsim(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_gearsim"))
-        .args(args)
-        .output()
-        .expect("cannot start gearsim")
-}
-
-fn temp_dir(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("gearsim-results-{}-{name}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
-fn ok(o: &Output) -> String {
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    String::from_utf8_lossy(&o.stdout).into_owned()
-}
-
-fn examples_model(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../examples/models")
-        .join(name)
-}
 
 #[test]
 fn rerunning_the_embedded_model_reproduces_the_result_bit_for_bit() {
@@ -276,13 +255,29 @@ fn kill_while_writing(format: &str, delays_ms: &[u64]) -> usize {
         }
         assert_eq!(status.signal(), Some(9), "{status:?}");
         killed_while_writing += usize::from(writing);
+        // The previous result, none, or — killed after its rename, before it exited — the
+        // complete new one (a MAT file differs from the previous only by the wall time in its
+        // embedded provenance); never a torn one.
         match std::fs::read(&result) {
-            Ok(now) => assert!(now == previous, "{format}: a torn or changed result"),
+            Ok(now) if now == previous => {}
+            Ok(now) => {
+                assert!(
+                    format == "mat" && complete_like(&now, &previous),
+                    "{format}: a torn result ({} bytes, the previous {})",
+                    now.len(),
+                    previous.len()
+                );
+                previous = now;
+            }
             Err(e) => assert_eq!(e.kind(), std::io::ErrorKind::NotFound),
         }
-        // A CSV's provenance is the previous one or none, never a new one beside the old CSV.
+        // A CSV's provenance is the previous one, none, or a complete new one.
         if let Ok(now) = std::fs::read(&side) {
-            assert_eq!(Some(now), previous_side, "{format}: a changed sidecar");
+            if Some(&now) != previous_side.as_ref() {
+                serde_json::from_slice::<serde_json::Value>(&now)
+                    .unwrap_or_else(|e| panic!("{format}: a torn sidecar: {e}"));
+                previous_side = Some(now);
+            }
         }
         for e in std::fs::read_dir(&dir).unwrap() {
             let name = e.unwrap().file_name();
@@ -292,6 +287,20 @@ fn kill_while_writing(format: &str, delays_ms: &[u64]) -> usize {
         }
     }
     killed_while_writing
+}
+
+/// A MAT result as long as `previous` to within its provenance's new wall time and with the
+/// same bytes before its provenance matrix (header, names, data): the complete result of the
+/// same run. The provenance matrix starts with a 20-byte MAT v4 header (type, rows, columns,
+/// imaginary flag, name length) whose column count is the text's length, so it is left out.
+fn complete_like(now: &[u8], previous: &[u8]) -> bool {
+    const MATRIX_HEADER: usize = 20;
+    let marker = b"provenance\0";
+    let Some(name) = previous.windows(marker.len()).rposition(|w| w == marker) else {
+        return false;
+    };
+    let data = name.saturating_sub(MATRIX_HEADER);
+    now.len().abs_diff(previous.len()) < 64 && now.len() > name && now[..data] == previous[..data]
 }
 
 #[test]

@@ -1,6 +1,6 @@
 //! Errors of model building and simulation.
 
-use gear_core::{GearError, Number};
+use gear_core::{GearError, InvalidParameter, Number};
 use thiserror::Error;
 
 use crate::run::Event;
@@ -9,18 +9,15 @@ use crate::run::Event;
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum ModelError {
     /// A numeric parameter is outside its admissible range (or NaN).
-    #[error("invalid parameter `{field}` = {}: must be {requirement}", Number(*.value))]
-    InvalidParameter {
-        /// Dotted name of the parameter, e.g. `planet.mass`.
-        field: String,
-        /// The offending value.
-        value: f64,
-        /// What the value must satisfy.
-        requirement: &'static str,
-    },
+    #[error(transparent)]
+    InvalidParameter(#[from] InvalidParameter),
     /// A body name is used twice (or is the reserved name `housing`).
     #[error("duplicate body name `{0}`")]
     DuplicateBody(String),
+    /// An element's name is taken: by another element or by a body (channels and errors name
+    /// elements and bodies alike, so each name is one thing).
+    #[error("duplicate element name `{0}`: another element or a body has it")]
+    DuplicateElement(String),
     /// A joint's parent or an element's body does not exist.
     #[error("`{owner}` refers to body `{name}`, which does not exist")]
     UnknownBody {
@@ -49,63 +46,6 @@ pub enum ModelError {
         /// What is wrong.
         reason: String,
     },
-}
-
-impl ModelError {
-    /// Shorthand for [`ModelError::InvalidParameter`].
-    pub fn invalid(field: impl Into<String>, value: f64, requirement: &'static str) -> Self {
-        ModelError::InvalidParameter {
-            field: field.into(),
-            value,
-            requirement,
-        }
-    }
-
-    /// `owner.field` must be finite and ≥ 0.
-    pub fn require_non_negative(owner: &str, field: &str, value: f64) -> Result<(), Self> {
-        Self::require(
-            owner,
-            field,
-            value,
-            value.is_finite() && value >= 0.0,
-            "finite and >= 0",
-        )
-    }
-
-    /// `owner.field` must be finite and > 0.
-    pub fn require_positive(owner: &str, field: &str, value: f64) -> Result<(), Self> {
-        Self::require(
-            owner,
-            field,
-            value,
-            value.is_finite() && value > 0.0,
-            "finite and > 0",
-        )
-    }
-
-    /// `owner.field` must be finite.
-    pub fn require_finite(owner: &str, field: &str, value: f64) -> Result<(), Self> {
-        Self::require(owner, field, value, value.is_finite(), "finite")
-    }
-
-    /// `owner.field` = `value` must satisfy `ok` (described by `requirement`).
-    pub fn require(
-        owner: &str,
-        field: &str,
-        value: f64,
-        ok: bool,
-        requirement: &'static str,
-    ) -> Result<(), Self> {
-        if ok {
-            Ok(())
-        } else {
-            Err(Self::invalid(
-                format!("{owner}.{field}"),
-                value,
-                requirement,
-            ))
-        }
-    }
 }
 
 /// A failure while an element evaluates its forces (inside the right-hand side).
@@ -220,6 +160,12 @@ pub enum SimulationError {
         from: f64,
         /// End of the window, s.
         to: f64,
+    },
+    /// A channel asked to be recorded that the model does not have.
+    #[error("the model has no channel `{name}`")]
+    UnknownChannel {
+        /// The name asked for.
+        name: String,
     },
     /// The run's monitor stopped it (a wall-clock limit, an interrupt).
     #[error("stopped at t = {time} s: {reason}")]

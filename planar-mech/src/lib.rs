@@ -46,6 +46,7 @@
 
 mod block_cholesky;
 mod body;
+mod cosimulation;
 mod elements;
 mod equations;
 mod error;
@@ -60,6 +61,7 @@ mod system;
 mod tree;
 
 pub use body::{BodySpec, Joint, Motion, HOUSING};
+pub use cosimulation::{CoSimulation, SavedState};
 pub use elements::{
     Applied, AppliedForce, AppliedTorque, BearingFriction, ChannelSpec, ElementContext,
     ForceElement, ForceLoad, GearMesh, GearSet, LoadKind, Loads, Motor, PlanarSpringDamper,
@@ -72,8 +74,8 @@ pub use model::{Model, ModelBuilder};
 pub use run::{Event, Run, Statistics};
 pub use signal::{Signal, SIGNAL_FREQUENCY, SIGNAL_MAGNITUDE};
 pub use simulation::{
-    operating_points, simulate, simulate_with, Control, LinearSolver, Method, SimulationOptions,
-    END_TIME, RELATIVE_TOLERANCE, SPARSE_STATES, TIME_RESOLUTION,
+    operating_points, simulate, simulate_recording, simulate_with, Control, LinearSolver, Method,
+    SimulationOptions, END_TIME, RELATIVE_TOLERANCE, SPARSE_STATES, TIME_RESOLUTION,
 };
 pub use sparsity::JacobianPattern;
 pub use system::Dynamics;

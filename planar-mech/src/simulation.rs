@@ -163,7 +163,7 @@ pub const RELATIVE_TOLERANCE: Bound = Bound {
 pub const TIME_RESOLUTION: f64 = 1e-12;
 
 /// The time resolution of a run to `end`, s.
-fn time_resolution(end: f64) -> f64 {
+pub(crate) fn time_resolution(end: f64) -> f64 {
     TIME_RESOLUTION * end.max(1.0)
 }
 
@@ -192,6 +192,31 @@ pub fn simulate_with(
     Ok(run(model, options, monitor, &[])?.0)
 }
 
+/// Simulates `model` like [`simulate_with`], recording only the channels named in
+/// `channels`, in that order (all when empty): the run holds those columns only, and an
+/// element none of whose channels is recorded is not asked for its values. A name the model
+/// does not have is [`SimulationError::UnknownChannel`].
+pub fn simulate_recording(
+    model: Model,
+    options: &SimulationOptions,
+    channels: &[String],
+    monitor: &mut dyn FnMut(f64) -> Control,
+) -> Result<Run, SimulationError> {
+    let all = model.channels();
+    let selection = channels
+        .iter()
+        .map(|name| {
+            all.iter()
+                .position(|(n, _)| n == name)
+                .ok_or_else(|| SimulationError::UnknownChannel { name: name.clone() })
+        })
+        .collect::<Result<Vec<usize>, _>>()?;
+    let system = Dynamics::new(model);
+    let x0 = system.initial_state();
+    let selection = (!channels.is_empty()).then_some(selection);
+    Ok(run_from(system, 0.0, x0, options, monitor, &[], selection)?.0)
+}
+
 /// Simulates `model` like [`simulate`] and keeps a copy of the system at each of `times`
 /// (sorted or not; times ≤ 0 give the consistent initial point, times ≥ the end time the
 /// final one): operating points with their state and every element's mode, for
@@ -216,7 +241,7 @@ fn run(
 ) -> Result<(Run, Vec<OperatingPoint>), SimulationError> {
     let system = Dynamics::new(model);
     let x0 = system.initial_state();
-    run_from(system, 0.0, x0, options, monitor, snapshots)
+    run_from(system, 0.0, x0, options, monitor, snapshots, None)
 }
 
 impl OperatingPoint {
@@ -224,8 +249,9 @@ impl OperatingPoint {
     /// breakpoints included, tolerances and output interval from `options` (its end time is
     /// ignored) — and moves the point there. The modes are first made consistent at the
     /// point (an input changed since may break a stuck element loose). Returns the samples
-    /// from this point's time to `to`; on an error the point is left as it was. A
-    /// co-simulation step is `set_input` then `advance`.
+    /// from this point's time to `to`; on an error the point is left as it was. Each call
+    /// starts the integrator afresh at the point; a master that steps many times keeps it
+    /// alive with [`crate::CoSimulation`] instead.
     pub fn advance(
         &mut self,
         to: f64,
@@ -250,6 +276,7 @@ impl OperatingPoint {
             &options,
             &mut |_| Control::Continue,
             &[to],
+            None,
         )?;
         if let Some(point) = points.pop() {
             *self = point;
@@ -270,7 +297,8 @@ impl OperatingPoint {
 }
 
 /// Runs `system` from state `x0` at time `t0` to `options.end_time`, taking operating points
-/// at `snapshots`.
+/// at `snapshots`, recording the channels of `selection` (indices into the model's channels;
+/// all when `None`).
 fn run_from(
     system: Dynamics,
     t0: f64,
@@ -278,22 +306,12 @@ fn run_from(
     options: &SimulationOptions,
     monitor: &mut dyn FnMut(f64) -> Control,
     snapshots: &[f64],
+    selection: Option<Vec<usize>>,
 ) -> Result<(Run, Vec<OperatingPoint>), SimulationError> {
     options.validate()?;
     let system = RefCell::new(system);
-    let n = system.borrow().state_count();
-    // Consistent initial modes (a mesh at rest may be stuck, or slide at once): logged as
-    // events at the start with a row before and after, as Dymola does.
-    let mut recorder = Recorder::new(&system.borrow());
     let mut x0 = x0;
-    recorder.sample(&system, t0, &x0);
-    system.borrow().check_channel_contract(t0, &x0)?;
-    let changed = system.borrow_mut().update_modes(t0, &mut x0);
-    if changed.is_empty() {
-        recorder.run.pop_row();
-    } else {
-        recorder.log_events(&system, t0, changed, options)?;
-    }
+    let recorder = start(&system, t0, &mut x0, options, selection)?;
     let initial_points = snapshots.iter().filter(|&&t| t <= t0);
     let mut points: Vec<OperatingPoint> = initial_points
         .map(|_| OperatingPoint::new(t0, x0.clone(), system.borrow().clone()))
@@ -301,6 +319,71 @@ fn run_from(
     let end = options.end_time;
     let stops = stop_list(system.borrow().breakpoints(t0, end), snapshots, t0, end);
     let final_points = snapshots.iter().filter(|&&t| t >= end).count();
+    let driver = Driver {
+        recorder,
+        monitor,
+        stops,
+        points: &mut points,
+        final_points,
+        start: t0,
+        options,
+    };
+    let run = with_solver(&system, t0, &x0, options, driver)?;
+    Ok((run, points))
+}
+
+/// The start of a run at `t0`: the channel contract checked and consistent initial modes (a
+/// mesh at rest may be stuck, or slide at once), logged as events at the start with a row
+/// before and after, as Dymola does. Returns the recorder holding them; `x0` is moved onto
+/// the modes' constraints. The recorder keeps the channels of `selection` (all when `None`).
+pub(crate) fn start(
+    system: &RefCell<Dynamics>,
+    t0: f64,
+    x0: &mut [f64],
+    options: &SimulationOptions,
+    selection: Option<Vec<usize>>,
+) -> Result<Recorder, SimulationError> {
+    let mut recorder = Recorder::new(&system.borrow(), selection);
+    recorder.sample(system, t0, x0);
+    system.borrow().check_channel_contract(t0, x0)?;
+    let changed = system.borrow_mut().update_modes(t0, x0);
+    if changed.is_empty() {
+        recorder.run.pop_row();
+    } else {
+        recorder.log_events(system, t0, changed, options)?;
+    }
+    Ok(recorder)
+}
+
+/// What runs an integrator once it is built: the event loop of a run ([`Driver`]) or of a
+/// co-simulation. The integrator's type (method, with or without a root function) is the
+/// loop's type parameter.
+pub(crate) trait SolverLoop {
+    /// What the loop returns.
+    type Output;
+
+    /// Runs the loop on `solver`, whose equations are those of `system`.
+    fn run<'a, Eqn, S>(
+        self,
+        solver: S,
+        system: &RefCell<Dynamics>,
+    ) -> Result<Self::Output, SimulationError>
+    where
+        Eqn: OdeEquations<T = f64> + 'a,
+        Eqn::V: HostVector,
+        S: OdeSolverMethod<'a, Eqn> + Clone;
+}
+
+/// Builds the integrator of `options.method` for `system` from state `x0` at `t0` (with a
+/// root function over the guards where the model has guards) and runs `solver_loop` on it.
+pub(crate) fn with_solver<L: SolverLoop>(
+    system: &RefCell<Dynamics>,
+    t0: f64,
+    x0: &[f64],
+    options: &SimulationOptions,
+    solver_loop: L,
+) -> Result<L::Output, SimulationError> {
+    let n = system.borrow().state_count();
     let solver_error = |e: diffsol::error::DiffsolError| SimulationError::Solver {
         time: t0,
         cause: e.to_string(),
@@ -310,14 +393,6 @@ fn run_from(
             modes: system.borrow().modes(),
         }),
     };
-    let driver = Driver {
-        recorder,
-        monitor,
-        stops,
-        points: &mut points,
-        final_points,
-        start: t0,
-    };
     let sparse = match options.linear_solver {
         LinearSolver::Automatic => {
             let s = system.borrow();
@@ -326,24 +401,24 @@ fn run_from(
         LinearSolver::Dense => false,
         LinearSolver::Sparse => true,
     };
-    let run = if sparse {
-        integrate::<FaerSparseMat<f64>, FaerSparseLU<f64>>(
-            &system,
-            (t0, x0),
+    let start = (t0, x0.to_vec());
+    if sparse {
+        integrate::<FaerSparseMat<f64>, FaerSparseLU<f64>, L>(
+            system,
+            start,
             options,
-            driver,
+            solver_loop,
             &solver_error,
         )
     } else {
-        integrate::<NalgebraMat<f64>, NalgebraLU<f64>>(
-            &system,
-            (t0, x0),
+        integrate::<NalgebraMat<f64>, NalgebraLU<f64>, L>(
+            system,
+            start,
             options,
-            driver,
+            solver_loop,
             &solver_error,
         )
-    }?;
-    Ok((run, points))
+    }
 }
 
 /// Models with at least this many states and no element that can lock get the sparse LU
@@ -353,15 +428,15 @@ fn run_from(
 /// (docs/decisions.md §25).
 pub const SPARSE_STATES: usize = 64;
 
-/// Integrates `system` from `start` = (t0, x0) with matrix type `M` and linear solver `LS`
-/// by the method of `options`, under the event loop [`drive`].
-fn integrate<M, LS>(
+/// Builds the integrator of `options.method` for `system` from `start` = (t0, x0) with
+/// matrix type `M` and linear solver `LS`, and runs `solver_loop` on it.
+fn integrate<M, LS, L: SolverLoop>(
     system: &RefCell<Dynamics>,
     (t0, x0): (f64, Vec<f64>),
     options: &SimulationOptions,
-    driver: Driver,
+    solver_loop: L,
     solver_error: &dyn Fn(diffsol::error::DiffsolError) -> SimulationError,
-) -> Result<Run, SimulationError>
+) -> Result<L::Output, SimulationError>
 where
     M: Matrix<T = f64>,
     M::V: HostVector + DefaultDenseMatrix<T = f64, C = M::C>,
@@ -379,24 +454,11 @@ where
         .map_err(solver_error)?;
     problem.ode_options.max_number_timesteps = options.max_steps;
     match options.method {
-        Method::Bdf => drive(
-            problem.bdf::<LS>().map_err(solver_error)?,
-            system,
-            options,
-            driver,
-        ),
-        Method::TrBdf2 => drive(
-            problem.tr_bdf2::<LS>().map_err(solver_error)?,
-            system,
-            options,
-            driver,
-        ),
-        Method::Esdirk34 => drive(
-            problem.esdirk34::<LS>().map_err(solver_error)?,
-            system,
-            options,
-            driver,
-        ),
+        Method::Bdf => solver_loop.run(problem.bdf::<LS>().map_err(solver_error)?, system),
+        Method::TrBdf2 => solver_loop.run(problem.tr_bdf2::<LS>().map_err(solver_error)?, system),
+        Method::Esdirk34 => {
+            solver_loop.run(problem.esdirk34::<LS>().map_err(solver_error)?, system)
+        }
     }
 }
 
@@ -433,9 +495,9 @@ fn stop_list(breakpoints: Vec<f64>, snapshots: &[f64], start: f64, end: f64) -> 
     stops
 }
 
-/// What the event loop carries besides the solver: the recorder, the monitor, the stops
-/// still ahead and the operating points taken.
-struct Driver<'m, 'p> {
+/// The event loop of a run: the recorder, the monitor, the stops still ahead, the operating
+/// points taken and the options.
+struct Driver<'m, 'p, 'o> {
     recorder: Recorder,
     monitor: &'m mut dyn FnMut(f64) -> Control,
     stops: Vec<Stop>,
@@ -444,70 +506,75 @@ struct Driver<'m, 'p> {
     final_points: usize,
     /// The start time of the run, s (the output grid starts there).
     start: f64,
+    options: &'o SimulationOptions,
 }
 
-/// The event loop over diffsol's `step()`: steps to each stop (a breakpoint, a snapshot, the
-/// end), restarting or copying the system there.
-fn drive<'a, Eqn, S>(
-    mut solver: S,
-    system: &RefCell<Dynamics>,
-    options: &SimulationOptions,
-    driver: Driver,
-) -> Result<Run, SimulationError>
-where
-    Eqn: OdeEquations<T = f64> + 'a,
-    Eqn::V: HostVector,
-    S: OdeSolverMethod<'a, Eqn>,
-{
-    let end = options.end_time;
-    let mut grid = Grid::new(driver.start, end, options.output_interval);
-    let Driver {
-        mut recorder,
-        monitor,
-        mut stops,
-        points,
-        final_points,
-        ..
-    } = driver;
-    let mut restarts = 0;
-    loop {
-        let t_now = solver.state().t;
-        let stop = stops.last().map_or(end, |s| s.time);
-        // A stop within the time resolution after an event is reached already.
-        let reached = if stop < end && stop - t_now <= time_resolution(end) {
-            t_now
-        } else {
-            solver
-                .set_stop_time(stop)
-                .map_err(|e| failure(system, &recorder.run.events, t_now, e.to_string()))?;
-            step_to_stop(
-                &mut solver,
-                system,
-                options,
-                &mut recorder,
-                &mut grid,
-                monitor,
-            )?
-        };
-        // Grid points up to the stop time (the solver sits exactly at `reached`).
-        grid.sample(&solver, system, &mut recorder, reached, true)?;
-        let y = solver.state().y.clone_as_vec();
-        let copy = || OperatingPoint::new(reached, y.clone(), system.borrow().clone());
-        if reached >= end {
-            points.extend((0..final_points).map(|_| copy()));
-            break;
+impl SolverLoop for Driver<'_, '_, '_> {
+    type Output = Run;
+
+    /// The event loop over diffsol's `step()`: steps to each stop (a breakpoint, a snapshot,
+    /// the end), restarting or copying the system there.
+    fn run<'a, Eqn, S>(
+        self,
+        mut solver: S,
+        system: &RefCell<Dynamics>,
+    ) -> Result<Run, SimulationError>
+    where
+        Eqn: OdeEquations<T = f64> + 'a,
+        Eqn::V: HostVector,
+        S: OdeSolverMethod<'a, Eqn> + Clone,
+    {
+        let Driver {
+            mut recorder,
+            monitor,
+            mut stops,
+            points,
+            final_points,
+            start,
+            options,
+        } = self;
+        let end = options.end_time;
+        let mut grid = Grid::new(start, end, options.output_interval);
+        let mut restarts = 0;
+        loop {
+            let t_now = solver.state().t;
+            let stop = stops.last().map_or(end, |s| s.time);
+            // A stop within the time resolution after an event is reached already.
+            let reached = if stop < end && stop - t_now <= time_resolution(end) {
+                t_now
+            } else {
+                solver
+                    .set_stop_time(stop)
+                    .map_err(|e| failure(system, &recorder.run.events, t_now, e.to_string()))?;
+                step_to_stop(
+                    &mut solver,
+                    system,
+                    options,
+                    &mut recorder,
+                    &mut grid,
+                    monitor,
+                )?
+            };
+            // Grid points up to the stop time (the solver sits exactly at `reached`).
+            grid.sample(&solver, system, &mut recorder, reached, true)?;
+            let y = solver.state().y.clone_as_vec();
+            let copy = || OperatingPoint::new(reached, y.clone(), system.borrow().clone());
+            if reached >= end {
+                points.extend((0..final_points).map(|_| copy()));
+                break;
+            }
+            let Some(s) = stops.pop() else { break };
+            if s.snapshot {
+                points.push(copy());
+            }
+            if s.restart {
+                restarts += 1;
+                restart(&mut solver, system, reached, &y);
+            }
         }
-        let Some(s) = stops.pop() else { break };
-        if s.snapshot {
-            points.push(copy());
-        }
-        if s.restart {
-            restarts += 1;
-            restart(&mut solver, system, reached, &y);
-        }
+        recorder.finish(solver.get_statistics(), &system.borrow(), restarts);
+        Ok(recorder.run)
     }
-    recorder.finish(solver.get_statistics(), &system.borrow(), restarts);
-    Ok(recorder.run)
 }
 
 /// Steps until the solver's stop time, sampling the grid on the way and handling every
@@ -527,22 +594,10 @@ where
     S: OdeSolverMethod<'a, Eqn>,
 {
     loop {
-        let reason = solver.step().map_err(|e| {
-            failure(
-                system,
-                &recorder.run.events,
-                solver.state().t,
-                e.to_string(),
-            )
-        })?;
-        // An accepted step: a non-finite wrench on the way was recovered from.
-        system.borrow_mut().non_finite = None;
+        let reason = take_step(solver, system, recorder)?;
         let t = solver.state().t;
         if let Control::Stop(reason) = monitor(t) {
             return Err(SimulationError::Stopped { time: t, reason });
-        }
-        if let Some(f) = system.borrow_mut().failure.take() {
-            return Err(f.into_error());
         }
         match reason {
             OdeSolverStopReason::InternalTimestep => {
@@ -551,23 +606,74 @@ where
             OdeSolverStopReason::TstopReached => return Ok(t),
             OdeSolverStopReason::RootFound(t_root, _) => {
                 grid.sample(solver, system, recorder, t_root, false)?;
-                solver
-                    .state_mut_back(t_root)
-                    .map_err(|e| failure(system, &recorder.run.events, t_root, e.to_string()))?;
-                let mut y = solver.state().y.clone_as_vec();
-                recorder.sample(system, t_root, &y);
-                let changed = system.borrow_mut().update_modes(t_root, &mut y);
-                recorder.log_events(system, t_root, changed, options)?;
-                restart(solver, system, t_root, &y);
-                recorder.sample(system, t_root, &y);
+                handle_root(solver, system, options, recorder, t_root)?;
             }
         }
     }
 }
 
+/// One accepted step of `solver`, or the error of the step (the element's own failure if
+/// one was recorded during it).
+pub(crate) fn take_step<'a, Eqn, S>(
+    solver: &mut S,
+    system: &RefCell<Dynamics>,
+    recorder: &Recorder,
+) -> Result<OdeSolverStopReason<f64>, SimulationError>
+where
+    Eqn: OdeEquations<T = f64> + 'a,
+    Eqn::V: HostVector,
+    S: OdeSolverMethod<'a, Eqn>,
+{
+    let reason = solver.step().map_err(|e| {
+        failure(
+            system,
+            &recorder.run.events,
+            solver.state().t,
+            e.to_string(),
+        )
+    })?;
+    // An accepted step: a non-finite wrench on the way was recovered from.
+    system.borrow_mut().non_finite = None;
+    if let Some(f) = system.borrow_mut().failure.take() {
+        return Err(f.into_error());
+    }
+    Ok(reason)
+}
+
+/// A located event at `t_root`: the state put back to the root, the modes switched (logged,
+/// with a row before and after) and the integrator restarted there.
+pub(crate) fn handle_root<'a, Eqn, S>(
+    solver: &mut S,
+    system: &RefCell<Dynamics>,
+    options: &SimulationOptions,
+    recorder: &mut Recorder,
+    t_root: f64,
+) -> Result<(), SimulationError>
+where
+    Eqn: OdeEquations<T = f64> + 'a,
+    Eqn::V: HostVector,
+    S: OdeSolverMethod<'a, Eqn>,
+{
+    solver
+        .state_mut_back(t_root)
+        .map_err(|e| failure(system, &recorder.run.events, t_root, e.to_string()))?;
+    let mut y = solver.state().y.clone_as_vec();
+    recorder.sample(system, t_root, &y);
+    let changed = system.borrow_mut().update_modes(t_root, &mut y);
+    recorder.log_events(system, t_root, changed, options)?;
+    restart(solver, system, t_root, &y);
+    recorder.sample(system, t_root, &y);
+    Ok(())
+}
+
 /// The error of a failed solver call at `t`: the element's own failure if one was recorded,
 /// else the solver's, with the non-finite element, the last event and the modes.
-fn failure(system: &RefCell<Dynamics>, events: &[Event], t: f64, cause: String) -> SimulationError {
+pub(crate) fn failure(
+    system: &RefCell<Dynamics>,
+    events: &[Event],
+    t: f64,
+    cause: String,
+) -> SimulationError {
     let mut s = system.borrow_mut();
     if let Some(f) = s.failure.take() {
         return f.into_error();
@@ -644,7 +750,7 @@ impl Grid {
 }
 
 /// Writes the state back with a consistent derivative for the new mode, so the solver restarts.
-fn restart<'a, Eqn, S>(solver: &mut S, system: &RefCell<Dynamics>, t: f64, y: &[f64])
+pub(crate) fn restart<'a, Eqn, S>(solver: &mut S, system: &RefCell<Dynamics>, t: f64, y: &[f64])
 where
     Eqn: OdeEquations<T = f64> + 'a,
     Eqn::V: HostVector,
@@ -662,35 +768,67 @@ where
 }
 
 /// Samples channels into a [`Run`] and keeps the event log.
-struct Recorder {
-    run: Run,
+#[derive(Debug, Clone)]
+pub(crate) struct Recorder {
+    pub(crate) run: Run,
     events_per_element: Vec<usize>,
     recent_events: Vec<Vec<f64>>,
     sampling_evaluations: usize,
+    /// Every channel's value at the sample.
     row: Vec<f64>,
+    /// The recorded channels' places in `row` (`None`: all) and their values.
+    selection: Option<(Vec<usize>, Vec<f64>)>,
+    /// Per element: whether one of its channels is recorded, and how many it has.
+    elements: Vec<(bool, usize)>,
 }
 
 impl Recorder {
-    fn new(system: &Dynamics) -> Self {
-        let channels = system.model.channels();
+    /// A recorder of the channels of `selection` (indices into [`Model::channels`]; all
+    /// when `None`).
+    pub(crate) fn new(system: &Dynamics, selection: Option<Vec<usize>>) -> Self {
+        let all = system.model.channels();
+        let counts: Vec<usize> = system
+            .model
+            .elements
+            .iter()
+            .map(|e| e.channels().len())
+            .collect();
+        let mut first = all.len() - counts.iter().sum::<usize>();
+        let elements = counts
+            .iter()
+            .map(|&count| {
+                let places = first..first + count;
+                first += count;
+                let recorded = selection
+                    .as_ref()
+                    .is_none_or(|s| s.iter().any(|i| places.contains(i)));
+                (recorded, count)
+            })
+            .collect();
+        let channels = match &selection {
+            Some(s) => s.iter().map(|&i| all[i].clone()).collect(),
+            None => all,
+        };
         let columns = vec![vec![]; channels.len()];
-        let elements = system.model.elements.len();
+        let element_count = system.model.elements.len();
         Self {
             run: Run {
                 channels,
                 columns,
                 ..Run::default()
             },
-            events_per_element: vec![0; elements],
-            recent_events: vec![vec![]; elements],
+            events_per_element: vec![0; element_count],
+            recent_events: vec![vec![]; element_count],
             sampling_evaluations: 0,
             row: vec![],
+            selection: selection.map(|s| (s, vec![])),
+            elements,
         }
     }
 
     /// Logs mode changes at `t`; fails when an element switches more than the chattering
     /// limit allows within the window.
-    fn log_events(
+    pub(crate) fn log_events(
         &mut self,
         system: &RefCell<Dynamics>,
         t: f64,
@@ -746,10 +884,20 @@ impl Recorder {
         };
     }
 
-    fn sample(&mut self, system: &RefCell<Dynamics>, t: f64, x: &[f64]) {
-        system.borrow_mut().channel_values(t, x, &mut self.row);
+    pub(crate) fn sample(&mut self, system: &RefCell<Dynamics>, t: f64, x: &[f64]) {
+        let elements = self.selection.as_ref().map(|_| self.elements.as_slice());
+        system
+            .borrow_mut()
+            .channel_values_of(t, x, elements, &mut self.row);
         self.sampling_evaluations += 1;
-        self.run.push_row(t, &self.row);
+        match &mut self.selection {
+            Some((places, values)) => {
+                values.clear();
+                values.extend(places.iter().map(|&i| self.row[i]));
+                self.run.push_row(t, values);
+            }
+            None => self.run.push_row(t, &self.row),
+        }
     }
 }
 

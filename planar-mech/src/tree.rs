@@ -4,6 +4,7 @@
 use std::collections::HashMap;
 use std::sync::Mutex;
 
+use gear_core::{require_finite, InvalidParameter};
 use nalgebra::{DMatrix, Matrix2, Vector2, Vector3};
 
 use crate::body::{BodySpec, Joint, Motion, HOUSING};
@@ -107,12 +108,137 @@ pub(crate) struct Tree {
     pub table: BodyTable,
 }
 
-fn finite(field: String, v: f64) -> Result<f64, ModelError> {
-    if v.is_finite() {
-        Ok(v)
-    } else {
-        Err(ModelError::invalid(field, v, "finite"))
+/// Checks one body's numbers, joint, initial state and motions; the error names the field.
+fn validate_spec(s: &BodySpec) -> Result<(), ModelError> {
+    for (field, v) in [("mass", s.mass), ("inertia", s.inertia)] {
+        if !(v.is_finite() && v >= 0.0) {
+            return Err(
+                InvalidParameter::new(format!("{}.{field}", s.name), v, "finite and >= 0").into(),
+            );
+        }
     }
+    let o = s.joint.offset();
+    require_finite(format_args!("{}.joint.offset[0]", s.name), o.x)?;
+    require_finite(format_args!("{}.joint.offset[1]", s.name), o.y)?;
+    match &s.joint {
+        Joint::Prismatic { axis, .. } => {
+            let n = Vector2::new(axis[0], axis[1]).norm();
+            if !(n.is_finite() && n > 0.0) {
+                return Err(InvalidParameter::new(
+                    format!("{}.joint.axis", s.name),
+                    n,
+                    "a finite non-zero vector",
+                )
+                .into());
+            }
+        }
+        Joint::Rigid { angle, .. } => {
+            require_finite(format_args!("{}.joint.angle", s.name), *angle)?;
+        }
+        _ => {}
+    }
+    let dofs = s.joint.dofs();
+    for (field, v) in [
+        ("initial_position", &s.initial_position),
+        ("initial_speed", &s.initial_speed),
+    ] {
+        if v.len() > dofs {
+            return Err(InvalidParameter::new(
+                format!("{}.{field}", s.name),
+                v.len() as f64,
+                "at most one value per joint coordinate",
+            )
+            .into());
+        }
+        for (k, x) in v.iter().enumerate() {
+            require_finite(format_args!("{}.{field}[{k}]", s.name), *x)?;
+        }
+    }
+    if s.motion.len() > dofs {
+        return Err(InvalidParameter::new(
+            format!("{}.motion", s.name),
+            s.motion.len() as f64,
+            "at most one motion per joint coordinate",
+        )
+        .into());
+    }
+    for (k, m) in s.motion.iter().enumerate() {
+        match m {
+            Motion::Free => {}
+            Motion::Position { signal }
+            | Motion::Speed { signal }
+            | Motion::Acceleration { signal } => {
+                signal.validate(&format!("{}.motion[{k}].signal", s.name))?
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The index of each body's parent (`None`: the housing); an unknown parent is an error of
+/// the body's joint.
+fn parent_indices(
+    specs: &[BodySpec],
+    by_name: &HashMap<&str, usize>,
+) -> Result<Vec<Option<usize>>, ModelError> {
+    let mut parent_of = Vec::with_capacity(specs.len());
+    for s in specs {
+        parent_of.push(if s.parent == HOUSING {
+            None
+        } else {
+            Some(
+                *by_name
+                    .get(s.parent.as_str())
+                    .ok_or_else(|| ModelError::UnknownBody {
+                        owner: format!("{}.joint", s.name),
+                        name: s.parent.clone(),
+                    })?,
+            )
+        });
+    }
+    Ok(parent_of)
+}
+
+/// The bodies in an order in which every parent comes before its children (depth first); a
+/// body met twice on the current path closes a cycle, which is the error.
+fn depth_first_order(
+    specs: &[BodySpec],
+    parent_of: &[Option<usize>],
+) -> Result<Vec<usize>, ModelError> {
+    let mut order = Vec::with_capacity(specs.len());
+    let mut state = vec![0u8; specs.len()]; // 0 new, 1 on path, 2 done
+    for start in 0..specs.len() {
+        let mut path = vec![];
+        let mut i = start;
+        loop {
+            match state[i] {
+                2 => break,
+                1 => {
+                    let pos = path.iter().position(|&p| p == i).unwrap_or(0);
+                    return Err(ModelError::Cycle(
+                        path[pos..]
+                            .iter()
+                            .map(|&p: &usize| specs[p].name.clone())
+                            .collect(),
+                    ));
+                }
+                _ => {}
+            }
+            state[i] = 1;
+            path.push(i);
+            match parent_of[i] {
+                Some(p) => i = p,
+                None => break,
+            }
+        }
+        for &p in path.iter().rev() {
+            if state[p] != 2 {
+                state[p] = 2;
+                order.push(p);
+            }
+        }
+    }
+    Ok(order)
 }
 
 impl Tree {
@@ -153,17 +279,8 @@ impl Tree {
             }
             validate_spec(s)?;
         }
-        let parent_of = specs
-            .iter()
-            .map(|s| parent_index(s, &by_name))
-            .collect::<Result<Vec<_>, _>>()?;
-        let order = topological_order(specs, &parent_of)?;
-        Ok(Self::assemble(specs, &order, &parent_of))
-    }
-
-    /// The tree of the validated `specs` taken in `order` (parents first), `parent_of` giving
-    /// each spec's parent spec.
-    fn assemble(specs: &[BodySpec], order: &[usize], parent_of: &[Option<usize>]) -> Self {
+        let parent_of = parent_indices(specs, &by_name)?;
+        let order = depth_first_order(specs, &parent_of)?;
         let mut new_index = vec![0; specs.len()];
         for (new, &old) in order.iter().enumerate() {
             new_index[old] = new;
@@ -171,7 +288,7 @@ impl Tree {
         let mut bodies: Vec<TreeBody> = Vec::with_capacity(specs.len());
         let (mut q0, mut u0, mut motions) = (vec![], vec![], vec![]);
         let mut table = BodyTable::default();
-        for &old in order {
+        for &old in &order {
             let s = &specs[old];
             let parent = parent_of[old].map(|p| new_index[p]);
             let first_dof = q0.len();
@@ -204,14 +321,14 @@ impl Tree {
                 dofs,
             });
         }
-        Self {
+        Ok(Self {
             dof_count: q0.len(),
             bodies,
             initial_position: q0,
             initial_speed: u0,
             motions,
             table,
-        }
+        })
     }
 
     /// Fresh kinematics storage for this tree.
@@ -302,129 +419,6 @@ impl Tree {
             }
         }
     }
-}
-
-/// Checks one body's numbers: mass and inertia, joint offset, axis and angle, initial
-/// values and motions (at most one per joint coordinate, finite, valid signals).
-fn validate_spec(s: &BodySpec) -> Result<(), ModelError> {
-    for (field, v) in [("mass", s.mass), ("inertia", s.inertia)] {
-        if !(v.is_finite() && v >= 0.0) {
-            return Err(ModelError::invalid(
-                format!("{}.{field}", s.name),
-                v,
-                "finite and >= 0",
-            ));
-        }
-    }
-    let o = s.joint.offset();
-    finite(format!("{}.joint.offset[0]", s.name), o.x)?;
-    finite(format!("{}.joint.offset[1]", s.name), o.y)?;
-    match &s.joint {
-        Joint::Prismatic { axis, .. } => {
-            let n = Vector2::new(axis[0], axis[1]).norm();
-            if !(n.is_finite() && n > 0.0) {
-                return Err(ModelError::invalid(
-                    format!("{}.joint.axis", s.name),
-                    n,
-                    "a finite non-zero vector",
-                ));
-            }
-        }
-        Joint::Rigid { angle, .. } => {
-            finite(format!("{}.joint.angle", s.name), *angle)?;
-        }
-        _ => {}
-    }
-    let dofs = s.joint.dofs();
-    for (field, v) in [
-        ("initial_position", &s.initial_position),
-        ("initial_speed", &s.initial_speed),
-    ] {
-        if v.len() > dofs {
-            return Err(ModelError::invalid(
-                format!("{}.{field}", s.name),
-                v.len() as f64,
-                "at most one value per joint coordinate",
-            ));
-        }
-        for (k, x) in v.iter().enumerate() {
-            finite(format!("{}.{field}[{k}]", s.name), *x)?;
-        }
-    }
-    if s.motion.len() > dofs {
-        return Err(ModelError::invalid(
-            format!("{}.motion", s.name),
-            s.motion.len() as f64,
-            "at most one motion per joint coordinate",
-        ));
-    }
-    for (k, m) in s.motion.iter().enumerate() {
-        match m {
-            Motion::Free => {}
-            Motion::Position { signal }
-            | Motion::Speed { signal }
-            | Motion::Acceleration { signal } => {
-                signal.validate(&format!("{}.motion[{k}].signal", s.name))?
-            }
-        }
-    }
-    Ok(())
-}
-
-/// The spec index of the parent of `s` (`None`: the housing), or an error naming its joint.
-fn parent_index(s: &BodySpec, by_name: &HashMap<&str, usize>) -> Result<Option<usize>, ModelError> {
-    if s.parent == HOUSING {
-        return Ok(None);
-    }
-    by_name
-        .get(s.parent.as_str())
-        .map(|&p| Some(p))
-        .ok_or_else(|| ModelError::UnknownBody {
-            owner: format!("{}.joint", s.name),
-            name: s.parent.clone(),
-        })
-}
-
-/// The specs in depth-first order, parents before children; a body visited twice on the
-/// current path closes a cycle, reported with the bodies on it.
-fn topological_order(
-    specs: &[BodySpec],
-    parent_of: &[Option<usize>],
-) -> Result<Vec<usize>, ModelError> {
-    let mut order = Vec::with_capacity(specs.len());
-    let mut state = vec![0u8; specs.len()]; // 0 new, 1 on path, 2 done
-    for start in 0..specs.len() {
-        let mut path = vec![];
-        let mut i = start;
-        loop {
-            match state[i] {
-                2 => break,
-                1 => {
-                    let pos = path.iter().position(|&p| p == i).unwrap_or(0);
-                    return Err(ModelError::Cycle(
-                        path[pos..]
-                            .iter()
-                            .map(|&p: &usize| specs[p].name.clone())
-                            .collect(),
-                    ));
-                }
-                _ => {}
-            }
-            state[i] = 1;
-            path.push(i);
-            match parent_of[i] {
-                Some(p) => i = p,
-                None => break,
-            }
-        }
-        for &p in path.iter().rev() {
-            if state[p] != 2 {
-                state[p] = 2;
-                order.push(p);
-            }
-        }
-    }
-    Ok(order)
 }
 
 /// Frame states, point Jacobians ∂(x, y, φ)/∂u (3 rows per body) and the accelerations at
@@ -535,10 +529,11 @@ impl Tree {
             .bodies
             .iter()
             .find(|b| b.first_dof <= k && k < b.first_dof + b.joint.dofs());
-        Err(ModelError::invalid(
+        Err(InvalidParameter::new(
             format!("{}.inertia", body.map(|b| b.name.as_str()).unwrap_or("?")),
             0.0,
             "such that every free joint coordinate has mass or inertia",
-        ))
+        )
+        .into())
     }
 }

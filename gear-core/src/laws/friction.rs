@@ -6,6 +6,7 @@ use dyn_clone::DynClone;
 
 use crate::error::GearError;
 use crate::pair::{MeshGeometry, PairConstants};
+use crate::wheel_side::WheelSide;
 
 /// What a friction law may use: the mesh's loads, speeds and working geometry (SI units).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -13,12 +14,12 @@ pub struct MeshState {
     /// Signed normal force F, N: positive on the drive flank (A pushes B forwards).
     pub flank_force: f64,
     /// The load the friction acts with, s·F, N, where s = `load_sign` is the mesh's load
-    /// direction — a mode that flips only when s·F falls below −F_h (hysteresis). It equals
-    /// |F| except inside the band |F| < F_h around a load reversal, where it passes linearly
+    /// direction — a mode that flips only when s·F falls below −F_hys (hysteresis, 0.1 N by
+    /// default). It equals |F| except inside the band |F| < F_hys around a load reversal, where it passes linearly
     /// through zero (so friction ∝ load has no kink there).
-    pub normal_force: f64,
+    pub friction_load: f64,
     /// The mesh's load direction s: ±1 in the stick-slip modes; for event-free laws the soft
-    /// sign tanh(F/F_h) (`EVENT_FREE_LOAD_SMOOTHING`), so s·F ≈ |F| without a kink.
+    /// sign tanh(F/F_s) (F_s = `EVENT_FREE_LOAD_SMOOTHING`, 100 N), so s·F ≈ |F| without a kink.
     pub load_sign: f64,
     /// Pitch-line (rolling) speed v_w = r_wA (ω_A − θ̇), m/s, signed.
     pub pitch_line_speed: f64,
@@ -38,23 +39,15 @@ pub struct MeshState {
     pub geometry: MeshGeometry,
 }
 
-/// Which wheel delivers power into the mesh.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum DrivingWheel {
-    /// Wheel A drives (power flows A → B).
-    A,
-    /// Wheel B drives (power flows B → A).
-    B,
-}
-
 impl MeshState {
-    /// The driving wheel for relative motion in `direction` (sign of ω_A − ω_B): A drives when
-    /// the load direction and the motion have the same sign (A's power F r_bA (ω_A − θ̇) > 0).
-    pub fn driving_wheel(&self, direction: f64) -> DrivingWheel {
+    /// The wheel that delivers power into the mesh for relative motion in `direction` (sign
+    /// of ω_A − ω_B): A (power flows A → B) when the load direction and the motion have the
+    /// same sign (A's power F r_bA (ω_A − θ̇) > 0), else B.
+    pub fn driving_wheel(&self, direction: f64) -> WheelSide {
         if self.load_sign * direction >= 0.0 {
-            DrivingWheel::A
+            WheelSide::A
         } else {
-            DrivingWheel::B
+            WheelSide::B
         }
     }
 }
