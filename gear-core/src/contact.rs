@@ -48,6 +48,13 @@ pub const ASSEMBLY_TOLERANCE: f64 = 1e-9;
 /// underestimated. Why 100 N: docs/decisions.md §13.
 pub const EVENT_FREE_LOAD_SMOOTHING: f64 = 100.0;
 
+/// The load direction of a mesh with stiction that starts without load (|F| below the
+/// hysteresis F_hys): until the load first reaches F_hys the friction sees s = sign F, i.e.
+/// the load |F|, so it never acts with a negative load, and the direction is then taken from
+/// that first load without an event (s·F = |F| there: the forces do not change). A mesh that
+/// starts unloaded and is loaded backwards thus needs no load-reversal event.
+pub const LOAD_DIRECTION_UNDECIDED: f64 = 0.0;
+
 /// The discrete state of a mesh, kept by the element and changed only at events.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MeshModes {
@@ -56,7 +63,8 @@ pub struct MeshModes {
     /// How the friction acts.
     pub friction: FrictionMode,
     /// Load direction s (±1) the friction sees the load with in the Forward / Stuck / Backward
-    /// modes (see `MeshState::friction_load`); the `EventFree` mode uses tanh(F/F_s)
+    /// modes (see `MeshState::friction_load`), or [`LOAD_DIRECTION_UNDECIDED`] while the mesh
+    /// has not been loaded yet (s = sign F); the `EventFree` mode uses tanh(F/F_s)
     /// ([`EVENT_FREE_LOAD_SMOOTHING`]).
     pub load_sign: f64,
 }
@@ -322,6 +330,13 @@ where
         // direction s of `modes` (s·F, linear through a reversal).
         let load_sign = match friction {
             FrictionMode::EventFree => (normal_force / EVENT_FREE_LOAD_SMOOTHING).tanh(),
+            _ if modes.load_sign == LOAD_DIRECTION_UNDECIDED => {
+                if normal_force < 0.0 {
+                    -1.0
+                } else {
+                    1.0
+                }
+            }
             _ => modes.load_sign,
         };
         let state = MeshState {

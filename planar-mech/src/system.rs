@@ -60,7 +60,8 @@ pub(crate) struct Counters {
 /// 4. restart likewise at every time of [`Dynamics::breakpoints`] (signals with a kink or a
 ///    jump), without a mode update;
 /// 5. after every accepted step, [`Dynamics::take_failure`]: an element that failed inside
-///    the right-hand side (a law out of its domain) ends the run with its error.
+///    the right-hand side (a law out of its domain) ends the run with its error; then
+///    [`Dynamics::settle_modes`] on the step's end state (no restart).
 ///
 /// [`Dynamics::pin_locks`] alone removes the drift of a stuck element's relative rate (the
 /// lock holds the relative acceleration at zero; a fixed-step driver may pin after each step).
@@ -99,6 +100,8 @@ pub struct Dynamics {
     /// The first element whose force or torque was not finite since the last accepted step.
     pub(crate) non_finite: Option<NonFinite>,
     pub(crate) counters: Counters,
+    /// Whether an element may still have a mode to settle ([`Dynamics::settle_modes`]).
+    unsettled: bool,
 }
 
 impl Dynamics {
@@ -148,6 +151,7 @@ impl Dynamics {
             failure: None,
             non_finite: None,
             counters: Counters::default(),
+            unsettled: true,
             model,
         }
     }
@@ -545,6 +549,34 @@ impl Dynamics {
             self.pin_locks(t, x);
         }
         changed
+    }
+
+    /// Settles, after an accepted step ending at (`t`, `x`), the modes the state has made
+    /// definite where the switch changes no force (a stiction mesh that started unloaded
+    /// takes the direction of its first load, [`ForceElement::settle_mode`]): no event, no
+    /// restart. Free once no element has such a mode open (the usual case after the first
+    /// steps).
+    ///
+    /// [`ForceElement::settle_mode`]: crate::ForceElement::settle_mode
+    pub fn settle_modes(&mut self, t: f64, x: &[f64]) {
+        if !self.unsettled {
+            return;
+        }
+        // Loads depend on the kinematics alone; the lock moments (friction) are not needed.
+        self.update_kinematics(t, x);
+        let mut open = false;
+        for (i, e) in self.model.elements.iter_mut().enumerate() {
+            let offset = self.state_offsets[i];
+            let ctx = element_context(
+                t,
+                &self.kin,
+                self.lock_moments[i],
+                &x[offset..offset + e.state_count()],
+                &self.body_accelerations,
+            );
+            open |= e.settle_mode(&ctx);
+        }
+        self.unsettled = open;
     }
 
     /// The first failure of an element inside the right-hand side since the last call (a law

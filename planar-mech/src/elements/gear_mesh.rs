@@ -2,7 +2,7 @@
 
 use gear_core::{
     require_positive, Dotted, FlankMode, ForcingError, FrictionLaw, FrictionMode, GearContact,
-    MeshEvaluation, MeshModes, StiffnessLaw,
+    MeshEvaluation, MeshModes, StiffnessLaw, LOAD_DIRECTION_UNDECIDED,
 };
 
 use super::stick_slip::{SlipState, StickSlip};
@@ -22,7 +22,10 @@ use crate::tree::{Anchor, BodyTable};
 ///   moment solved with the accelerations (the tearing variable s_a of the paper);
 /// - with stiction, also the load direction s = ±1 (which wheel drives):
 ///   it flips when s·F falls below −F_hys (hysteresis `load_threshold`, default 0.1 N), so the
-///   friction ∝ load passes through a load reversal without a kink.
+///   friction ∝ load passes through a load reversal without a kink. A mesh that starts with
+///   |F| < F_hys has no direction yet ([`gear_core::LOAD_DIRECTION_UNDECIDED`]: the friction
+///   sees |F|) and takes the sign of its first load of F_hys or more, without an event
+///   ([`ForceElement::settle_mode`]).
 #[derive(Debug)]
 pub struct GearMesh<F = dyn FrictionLaw, S = dyn StiffnessLaw, E = dyn ForcingError>
 where
@@ -179,6 +182,21 @@ where
         Ok(self.contact.evaluate(&a, &b, modes)?)
     }
 
+    /// Takes an undecided load direction from the load of `e` once |F| ≥ F_hys (the friction
+    /// saw |F| = s·F with that s already: nothing changes). Returns whether the direction is
+    /// decided (or not a mode).
+    fn decide_load_direction(&mut self, e: &MeshEvaluation) -> bool {
+        if self.load_sign != Some(LOAD_DIRECTION_UNDECIDED) {
+            return true;
+        }
+        let force = e.mesh.flank_force;
+        if force.abs() < self.load_threshold {
+            return false;
+        }
+        self.load_sign = Some(force.signum());
+        true
+    }
+
     /// Relative speed ω_A − ω_B (rad/s) and the static limits (N·m) forward and backward.
     pub(crate) fn friction_terms(
         &self,
@@ -264,7 +282,8 @@ where
         });
         // With the stick-slip machine the load direction is a mode too (event-free laws stay
         // event-free).
-        self.load_sign = stiction.then_some(if e.mesh.flank_force < 0.0 { -1.0 } else { 1.0 });
+        self.load_sign = stiction.then_some(LOAD_DIRECTION_UNDECIDED);
+        self.decide_load_direction(&e);
         Ok(())
     }
 
@@ -379,6 +398,7 @@ where
         }
         if let Some(s) = self.load_sign {
             let e = self.evaluate(ctx).ok()?;
+            self.decide_load_direction(&e);
             if e.mesh.friction_load <= -self.load_threshold * (1.0 - 1e-9) {
                 self.load_sign = Some(-s);
                 changed = Some("load reversed");
@@ -394,6 +414,16 @@ where
             }
         }
         changed
+    }
+
+    fn settle_mode(&mut self, ctx: &ElementContext) -> bool {
+        if self.load_sign != Some(LOAD_DIRECTION_UNDECIDED) {
+            return false;
+        }
+        match self.evaluate(ctx) {
+            Ok(e) => !self.decide_load_direction(&e),
+            Err(_) => true,
+        }
     }
 
     fn mode_name(&self) -> &'static str {

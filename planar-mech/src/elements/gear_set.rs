@@ -264,6 +264,12 @@ impl ForceElement for GearSet {
         changed
     }
 
+    fn settle_mode(&mut self, ctx: &ElementContext) -> bool {
+        self.meshes
+            .iter_mut()
+            .fold(false, |open, m| m.settle_mode(ctx) || open)
+    }
+
     fn mode_name(&self) -> &'static str {
         self.friction.map_or("no stiction", |f| f.name())
     }

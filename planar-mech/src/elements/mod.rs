@@ -217,6 +217,14 @@ pub trait ForceElement: DynClone + Debug + Send + Sync {
         None
     }
 
+    /// After an accepted step: settles a mode the state has made definite where the switch
+    /// changes none of the element's wrenches (no event, no restart: a stiction mesh that
+    /// started unloaded takes the direction of its first load). Returns whether a mode is
+    /// still open; the driver stops asking once no element has one. None by default.
+    fn settle_mode(&mut self, _ctx: &ElementContext) -> bool {
+        false
+    }
+
     /// The current mode in words (for error messages); `-` for elements without modes.
     fn mode_name(&self) -> &'static str {
         "-"
