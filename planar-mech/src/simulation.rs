@@ -613,7 +613,8 @@ where
 }
 
 /// One accepted step of `solver`, or the error of the step (the element's own failure if
-/// one was recorded during it).
+/// one was recorded during it); the modes the step has made definite are settled
+/// ([`Dynamics::settle_modes`]).
 pub(crate) fn take_step<'a, Eqn, S>(
     solver: &mut S,
     system: &RefCell<Dynamics>,
@@ -633,9 +634,15 @@ where
         )
     })?;
     // An accepted step: a non-finite wrench on the way was recovered from.
-    system.borrow_mut().non_finite = None;
-    if let Some(f) = system.borrow_mut().failure.take() {
+    let mut s = system.borrow_mut();
+    s.non_finite = None;
+    if let Some(f) = s.failure.take() {
         return Err(f.into_error());
+    }
+    // At a root the mode update there settles them (the step's end lies past the event).
+    if !matches!(reason, OdeSolverStopReason::RootFound(..)) {
+        let state = solver.state();
+        s.settle_modes(state.t, state.y.values());
     }
     Ok(reason)
 }
