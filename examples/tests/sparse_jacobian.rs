@@ -152,3 +152,45 @@ fn the_sparse_lu_takes_the_dense_lus_steps() {
         }
     }
 }
+
+/// The sparse matrix's pattern, the lock envelope taken at the start (each lockable element
+/// locked alone beside the current modes), covers the Jacobian's pattern at every point of
+/// the lossy-gear demos, stuck phases included; and the sparse LU takes the dense LU's steps
+/// through their stick-slip, to the states of the dense run within 1e-6 of each channel's
+/// range.
+#[test]
+fn the_lock_envelope_covers_the_stuck_patterns_and_the_sparse_lu_follows_the_dense() {
+    for name in ["lossy_gear_demo1.json", "lossy_gear_demo3.json"] {
+        let file = model_files::load(name).unwrap();
+        let options = file.model.simulation.resolve();
+        let times: Vec<f64> = (0..=100)
+            .map(|k| options.end_time * f64::from(k) / 100.0)
+            .collect();
+        let (_, points) = operating_points(file.build().unwrap(), &options, &times).unwrap();
+        let envelope = Dynamics::new(file.build().unwrap()).jacobian_lock_envelope();
+        for point in &points {
+            let pattern = point.dynamics().jacobian_pattern();
+            assert!(envelope.covers(&pattern), "{name} at {}", point.time());
+        }
+        let with = |linear_solver| SimulationOptions {
+            linear_solver,
+            ..options.clone()
+        };
+        let dense = simulate(file.build().unwrap(), &with(LinearSolver::Dense)).unwrap();
+        let sparse = simulate(file.build().unwrap(), &with(LinearSolver::Sparse)).unwrap();
+        println!(
+            "{name}: steps dense {} sparse {}, events {} / {}",
+            dense.statistics.steps,
+            sparse.statistics.steps,
+            dense.events.len(),
+            sparse.events.len()
+        );
+        assert_eq!(dense.events.len(), sparse.events.len(), "{name}");
+        for (d, s) in dense.columns.iter().zip(&sparse.columns) {
+            let scale = d.iter().fold(1e-12f64, |m, v| m.max(v.abs()));
+            for (a, b) in d.iter().zip(s) {
+                assert!((a - b).abs() <= 1e-6 * scale, "{name}: {a} vs {b}");
+            }
+        }
+    }
+}

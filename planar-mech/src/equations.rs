@@ -108,19 +108,27 @@ where
     M::V: HostVector,
 {
     /// The equations of `system` starting from `initial`, with a root function when the
-    /// model has guards.
+    /// model has guards. A sparse matrix holds the pattern of the current modes with each
+    /// lockable element locked alone ([`JacobianPattern::lock_envelope`]).
     pub(crate) fn new(system: &'s RefCell<Dynamics>, initial: Vec<f64>) -> Result<Self, LaError> {
-        let (pattern, locked, guards) = {
+        let sparse = <M::Sparsity as MatrixSparsity<M>>::is_sparse();
+        let (pattern, matrix, locked, guards) = {
             let s = system.borrow();
-            (s.jacobian_pattern(), s.locked(), s.guard_count())
+            let pattern = s.jacobian_pattern();
+            let matrix = if sparse {
+                s.jacobian_lock_envelope()
+            } else {
+                pattern.clone()
+            };
+            (pattern, matrix, s.locked(), s.guard_count())
         };
         let context = M::C::default();
-        let n = pattern.size();
-        let sparsity = M::Sparsity::try_from_indices(n, n, pattern.entries().to_vec())?;
-        let layout = Layout::new(locked, pattern.clone(), &sparsity, &pattern, &context);
+        let n = matrix.size();
+        let sparsity = M::Sparsity::try_from_indices(n, n, matrix.entries().to_vec())?;
+        let layout = Layout::new(locked, pattern, &sparsity, &matrix, &context);
         Ok(Self {
             system,
-            matrix: pattern,
+            matrix,
             sparsity,
             layout: RefCell::new(layout),
             initial,
@@ -215,8 +223,8 @@ where
 
     /// The Jacobian on the pattern of the current modes. When the locks have changed since
     /// the last one, the entries of the old pattern are cleared first; a sparse matrix keeps
-    /// the pattern of the start, and entries beyond it (a lock closed since that couples
-    /// blocks the start did not) are left out (docs/decisions.md §25).
+    /// the lock envelope of the start, and entries beyond it (locks closed together since,
+    /// coupling blocks no single lock does) are left out (docs/decisions.md §25).
     fn jacobian_inplace(&self, x: &M::V, t: f64, y: &mut M) {
         let e = self.0;
         let mut system = e.system.borrow_mut();

@@ -66,15 +66,15 @@ pub struct SimulationOptions {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum LinearSolver {
-    /// Sparse from [`SPARSE_STATES`] states on for a model in which no element can lock;
-    /// dense otherwise.
+    /// Sparse from [`SPARSE_STATES`] states on, dense below.
     #[default]
     Automatic,
     /// A dense LU (nalgebra); the Jacobian's pattern follows the locks.
     Dense,
-    /// A sparse LU (faer) on the Jacobian's pattern of the modes at the start: a lock that
-    /// closes later and couples blocks beyond it loses those entries of the Newton matrix
-    /// (Newton converges slower; docs/decisions.md §25).
+    /// A sparse LU (faer) on the Jacobian's pattern of the modes at the start with each
+    /// lockable element locked alone (the lock envelope): locks that close together later
+    /// and couple blocks no single one does lose those entries of the Newton matrix (Newton
+    /// converges slower; docs/decisions.md §25).
     Sparse,
 }
 
@@ -394,10 +394,7 @@ pub(crate) fn with_solver<L: SolverLoop>(
         }),
     };
     let sparse = match options.linear_solver {
-        LinearSolver::Automatic => {
-            let s = system.borrow();
-            n >= SPARSE_STATES && s.model().elements().iter().all(|e| !e.can_lock())
-        }
+        LinearSolver::Automatic => n >= SPARSE_STATES,
         LinearSolver::Dense => false,
         LinearSolver::Sparse => true,
     };
@@ -421,8 +418,7 @@ pub(crate) fn with_solver<L: SolverLoop>(
     }
 }
 
-/// Models with at least this many states and no element that can lock get the sparse LU
-/// ([`LinearSolver::Automatic`]). The dense LU is as fast up to ≈ 40 states (the crossover
+/// Models with at least this many states get the sparse LU ([`LinearSolver::Automatic`]). The dense LU is as fast up to ≈ 40 states (the crossover
 /// measured by `cargo bench -p geardyn-examples --bench scaling -- --crossover`); 64 keeps
 /// the paper's car (60 states) on the dense LU its reference results were made with
 /// (docs/decisions.md §25).

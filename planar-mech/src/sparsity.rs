@@ -63,7 +63,33 @@ impl JacobianPattern {
 
     /// The pattern of `system`'s model in its current modes (the locks active now).
     pub(crate) fn new(system: &Dynamics, mass: &BlockCholesky) -> Self {
-        let rows = row_dependencies(system, mass);
+        Self::from_rows(row_dependencies(system, mass, &system.locked()))
+    }
+
+    /// The pattern of the current locks together with each lockable element locked alone:
+    /// the sparse matrix's, fixed for a run. It covers every mode in which at most one lock
+    /// closes beyond the current ones (and those in which the closed locks' groups do not
+    /// touch); where more close together, the entries beyond it are left out of the Jacobian.
+    fn lock_envelope(system: &Dynamics, mass: &BlockCholesky) -> Self {
+        let now = system.locked();
+        let mut rows = row_dependencies(system, mass, &now);
+        for (e, element) in system.model().elements.iter().enumerate() {
+            if !element.can_lock() || now[e] {
+                continue;
+            }
+            let mut alone = now.clone();
+            alone[e] = true;
+            for (row, more) in rows.iter_mut().zip(row_dependencies(system, mass, &alone)) {
+                row.extend(more);
+                row.sort_unstable();
+                row.dedup();
+            }
+        }
+        Self::from_rows(rows)
+    }
+
+    /// The pattern whose row r may depend on the columns `rows[r]`, coloured.
+    fn from_rows(rows: Vec<Vec<usize>>) -> Self {
         let size = rows.len();
         let mut entries: Vec<(usize, usize)> = rows
             .iter()
@@ -91,8 +117,9 @@ impl JacobianPattern {
     }
 }
 
-/// Per row of f, the columns of x it may depend on (sorted, no repeats).
-fn row_dependencies(system: &Dynamics, mass: &BlockCholesky) -> Vec<Vec<usize>> {
+/// Per row of f, the columns of x it may depend on (sorted, no repeats), with the elements
+/// of `locked` locked.
+fn row_dependencies(system: &Dynamics, mass: &BlockCholesky, locked: &[bool]) -> Vec<Vec<usize>> {
     let model = system.model();
     let tree = &model.tree;
     let n = tree.dof_count;
@@ -130,10 +157,8 @@ fn row_dependencies(system: &Dynamics, mass: &BlockCholesky) -> Vec<Vec<usize>> 
             }
         }
     };
-    for (e, rates) in model.elements.iter().zip(&element_rates) {
-        if e.lock().is_some() {
-            join(&mut root, rates);
-        }
+    for (rates, _) in element_rates.iter().zip(locked).filter(|(_, &l)| l) {
+        join(&mut root, rates);
     }
     let group_of: Vec<usize> = (0..n).map(|k| find(&mut root, group[k])).collect();
     // Each element's inputs: its bodies' coordinates and rates, its own states.
@@ -219,6 +244,14 @@ impl Dynamics {
     /// its columns.
     pub fn jacobian_pattern(&self) -> JacobianPattern {
         JacobianPattern::new(self, self.mass_blocks())
+    }
+
+    /// The pattern of the current modes together with each lockable element locked alone
+    /// (what a sparse Newton matrix holds for a run, [`LinearSolver::Sparse`]).
+    ///
+    /// [`LinearSolver::Sparse`]: crate::LinearSolver::Sparse
+    pub fn jacobian_lock_envelope(&self) -> JacobianPattern {
+        JacobianPattern::lock_envelope(self, self.mass_blocks())
     }
 
     /// Which elements are locked now (the modes the pattern depends on).

@@ -265,9 +265,11 @@ impl ForceElement for GearSet {
     }
 
     fn settle_mode(&mut self, ctx: &ElementContext) -> bool {
-        self.meshes
-            .iter_mut()
-            .fold(false, |open, m| m.settle_mode(ctx) || open)
+        let mut open = false;
+        for m in &mut self.meshes {
+            open |= m.settle_mode(ctx); // every mesh, not only up to the first open one
+        }
+        open
     }
 
     fn mode_name(&self) -> &'static str {
