@@ -48,12 +48,21 @@ pub const ASSEMBLY_TOLERANCE: f64 = 1e-9;
 /// underestimated. Why 100 N: docs/decisions.md §13.
 pub const EVENT_FREE_LOAD_SMOOTHING: f64 = 100.0;
 
-/// The load direction of a mesh with stiction that starts without load (|F| below the
-/// hysteresis F_hys): until the load first reaches F_hys the friction sees s = sign F, i.e.
-/// the load |F|, so it never acts with a negative load, and the direction is then taken from
-/// that first load without an event (s·F = |F| there: the forces do not change). A mesh that
-/// starts unloaded and is loaded backwards thus needs no load-reversal event.
+/// The load direction of a mesh with stiction that starts without load (|F| below its
+/// hysteresis F_hys): until its load first reaches [`LOAD_DECISION`] the friction sees the
+/// soft sign s = tanh(F/F_u) (F_u = [`UNDECIDED_LOAD_SCALE`]), so s·F ≥ 0 — it never acts
+/// with a negative load — and smooth through zero; the direction is then taken from that load
+/// without an event (s = ±1 there to 6e-10: the forces do not change). A mesh that starts
+/// unloaded and is loaded backwards thus needs no load-reversal event.
 pub const LOAD_DIRECTION_UNDECIDED: f64 = 0.0;
+
+/// The load scale F_u = 0.1 N of an undecided load direction (s = tanh(F/F_u)), the default
+/// hysteresis F_hys.
+pub const UNDECIDED_LOAD_SCALE: f64 = 0.1;
+
+/// The load |F| = 11 F_u (1.1 N) at which an undecided load direction is decided: tanh(11) =
+/// 1 − 5.6e-10.
+pub const LOAD_DECISION: f64 = 11.0 * UNDECIDED_LOAD_SCALE;
 
 /// The discrete state of a mesh, kept by the element and changed only at events.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -64,7 +73,7 @@ pub struct MeshModes {
     pub friction: FrictionMode,
     /// Load direction s (±1) the friction sees the load with in the Forward / Stuck / Backward
     /// modes (see `MeshState::friction_load`), or [`LOAD_DIRECTION_UNDECIDED`] while the mesh
-    /// has not been loaded yet (s = sign F); the `EventFree` mode uses tanh(F/F_s)
+    /// has not been loaded yet (s = tanh(F/F_u)); the `EventFree` mode uses tanh(F/F_s)
     /// ([`EVENT_FREE_LOAD_SMOOTHING`]).
     pub load_sign: f64,
 }
@@ -331,11 +340,7 @@ where
         let load_sign = match friction {
             FrictionMode::EventFree => (normal_force / EVENT_FREE_LOAD_SMOOTHING).tanh(),
             _ if modes.load_sign == LOAD_DIRECTION_UNDECIDED => {
-                if normal_force < 0.0 {
-                    -1.0
-                } else {
-                    1.0
-                }
+                (normal_force / UNDECIDED_LOAD_SCALE).tanh()
             }
             _ => modes.load_sign,
         };

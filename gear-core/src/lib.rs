@@ -45,7 +45,7 @@ pub use backlash::FlankMode;
 pub use bounds::{Bound, BACKLASH_RESOLUTION};
 pub use contact::{
     FrictionMode, GearContact, MeshEvaluation, MeshModes, Wrench, EVENT_FREE_LOAD_SMOOTHING,
-    LOAD_DIRECTION_UNDECIDED,
+    LOAD_DECISION, LOAD_DIRECTION_UNDECIDED, UNDECIDED_LOAD_SCALE,
 };
 pub use error::GearError;
 pub use kinematics::{MeshKinematics, WheelState};

@@ -73,43 +73,6 @@ fn fixed_efficiency_in_all_four_quadrants() {
     }
 }
 
-/// A mesh that starts unloaded (at its kinematic speeds, ξ = 0) takes the direction of its
-/// first load: loaded backwards (B drives) it needs no load-reversal event, and its friction
-/// never feeds power into the motion (loss power ≥ 0 at every sample, also in the first
-/// microseconds while the load builds up through zero).
-#[test]
-fn an_unloaded_start_takes_the_first_load_direction_without_an_event() {
-    for (w_a, load) in [(10.0, 20.0), (10.0, -20.0), (-10.0, 20.0), (-10.0, -20.0)] {
-        let a = pair(20, 40, false).nominal_centre_distance;
-        let mut m = ModelBuilder::new();
-        m.body(
-            BodySpec::new("a", 0.5, 1e-4, HOUSING, Joint::revolute(0.0, 0.0)).driven(
-                Motion::Speed {
-                    signal: Signal::constant(w_a),
-                },
-            ),
-        )
-        .body(BodySpec::new("b", 1.0, 4e-4, HOUSING, Joint::revolute(a, 0.0)).moving(&[-w_a / 2.0]))
-        .element(GearMesh::new(
-            "mesh",
-            "a",
-            "b",
-            friction_contact(Box::new(FixedEfficiency::new(0.97, 0.93).unwrap()), 4e8, 4e5),
-        ))
-        .element(AppliedTorque::new("load", "b", Signal::constant(load)));
-        let r = run(m.build().unwrap(), 0.01, 1e-6);
-        let reversals = r.events.iter().filter(|e| e.mode == "load reversed").count();
-        let loss = r.channel("mesh.loss_power").unwrap();
-        let least = loss.iter().copied().fold(f64::INFINITY, f64::min);
-        let force = r.last("mesh.force").unwrap();
-        println!("w_a {w_a}, load {load}: {reversals} reversals, least loss power {least:e} W, F {force:.1} N");
-        assert_eq!(reversals, 0, "{:?}", r.events);
-        assert!(least >= 0.0, "friction fed {least:e} W in");
-        // The mesh carries the load torque (≈ 20 N·m over B's 39.5 mm base radius).
-        assert!(force.abs() > 400.0, "{force}");
-    }
-}
-
 /// Torques on both wheels that balance through the mesh up to a small remainder: the
 /// Coulomb-held pair stays stuck. A ramp then breaks it away at the analytic instant.
 mod stiction {

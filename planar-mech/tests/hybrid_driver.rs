@@ -102,6 +102,7 @@ fn drive(model: Model, h: f64) -> (Vec<Logged>, Vec<f64>, f64) {
         if let Some(e) = d.take_failure() {
             panic!("element failure: {e}");
         }
+        d.settle_modes(t1, &x1);
         if d.modes() == [("bearing".to_string(), "stuck")] {
             stuck_speed = stuck_speed.max(x1[n].abs());
         }

@@ -277,6 +277,10 @@ pub fn run(
                 });
                 k += 1;
             }
+            if flag != CV_ROOT_RETURN {
+                // The recipe's step 5 (planar_mech::Dynamics): modes that change no force.
+                user.dynamics.settle_modes(t, state);
+            }
             let restart = match flag {
                 CV_ROOT_RETURN => {
                     user.dynamics.update_modes(t, state);

@@ -2,7 +2,7 @@
 
 use gear_core::{
     require_positive, Dotted, FlankMode, ForcingError, FrictionLaw, FrictionMode, GearContact,
-    MeshEvaluation, MeshModes, StiffnessLaw, LOAD_DIRECTION_UNDECIDED,
+    MeshEvaluation, MeshModes, StiffnessLaw, LOAD_DECISION, LOAD_DIRECTION_UNDECIDED,
 };
 
 use super::stick_slip::{SlipState, StickSlip};
@@ -24,7 +24,8 @@ use crate::tree::{Anchor, BodyTable};
 ///   it flips when s·F falls below −F_hys (hysteresis `load_threshold`, default 0.1 N), so the
 ///   friction ∝ load passes through a load reversal without a kink. A mesh that starts with
 ///   |F| < F_hys has no direction yet ([`gear_core::LOAD_DIRECTION_UNDECIDED`]: the friction
-///   sees |F|) and takes the sign of its first load of F_hys or more, without an event
+///   sees F tanh(F/0.1 N) ≥ 0) and takes the sign of its first load of
+///   [`gear_core::LOAD_DECISION`] (1.1 N) or more, without an event
 ///   ([`ForceElement::settle_mode`]).
 #[derive(Debug)]
 pub struct GearMesh<F = dyn FrictionLaw, S = dyn StiffnessLaw, E = dyn ForcingError>
@@ -182,15 +183,15 @@ where
         Ok(self.contact.evaluate(&a, &b, modes)?)
     }
 
-    /// Takes an undecided load direction from the load of `e` once |F| ≥ F_hys (the friction
-    /// saw |F| = s·F with that s already: nothing changes). Returns whether the direction is
-    /// decided (or not a mode).
+    /// Takes an undecided load direction from the load of `e` once |F| ≥ `LOAD_DECISION` (the
+    /// friction saw s = tanh(F/F_u) = ±1 to 6e-10 there: nothing changes). Returns whether
+    /// the direction is decided (or not a mode).
     fn decide_load_direction(&mut self, e: &MeshEvaluation) -> bool {
         if self.load_sign != Some(LOAD_DIRECTION_UNDECIDED) {
             return true;
         }
         let force = e.mesh.flank_force;
-        if force.abs() < self.load_threshold {
+        if force.abs() < LOAD_DECISION {
             return false;
         }
         self.load_sign = Some(force.signum());
