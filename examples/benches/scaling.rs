@@ -1,9 +1,9 @@
 //! Benchmark: how the cost of a run grows with the number of meshes. Generated models
 //! (`examples::models::scaling`): a chain of N spur meshes (the paper's 4e8 N/m and
 //! 4e5 N·s/m, fixed efficiency) and a chain of epicyclic stages of six meshes each; 1 s with
-//! the default options (and with the sparse LU forced: by default a model with elements that
-//! can lock keeps the dense LU). Prints thread CPU time (median of 3), steps and events, and
-//! the ratio of the large to the small model.
+//! the default options (the sparse LU from 64 states on, the dense LU below) and with the
+//! sparse LU forced. Prints thread CPU time (median of 3), steps and events, and the ratio of
+//! the large to the small model.
 //!
 //! `cargo bench -p geardyn-examples --bench scaling` — add `-- --backlash` for the chain with
 //! 0.1 mm backlash on every mesh (slow: minutes at 100 meshes), `-- --large` for 200 meshes,
