@@ -11,20 +11,13 @@
 
 use planar_mech::{Model, Run, SimulationOptions};
 
+#[path = "support/cpu_time.rs"]
+mod cpu_time;
+use cpu_time::thread_cpu_time;
+
 /// The shipped bench chain (`examples::models::scaling::chain`) with `backlash` (m) on every mesh.
 fn chain(meshes: usize, backlash: f64) -> Model {
     examples::models::scaling::chain(meshes, backlash).expect("valid chain")
-}
-
-/// CPU time of the calling thread, s.
-fn thread_cpu_time() -> f64 {
-    let mut t = libc::timespec {
-        tv_sec: 0,
-        tv_nsec: 0,
-    };
-    // SAFETY: clock_gettime writes the timespec it is given and nothing else.
-    unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut t) };
-    t.tv_sec as f64 + t.tv_nsec as f64 * 1e-9
 }
 
 /// One measured case: the median thread CPU time (s) and the last run.

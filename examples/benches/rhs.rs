@@ -83,7 +83,8 @@ fn main() {
         );
     });
     let (states, rhs, jvp) = rhs_and_jvp(examples::models::epicyclic::model().unwrap());
-    let (car_states, car_rhs, car_jvp) = rhs_and_jvp(full_car());
+    let (car_states, car_rhs, car_jvp) =
+        rhs_and_jvp(examples::models::rolling_car::din3990_state_machine_car().unwrap());
     println!("| quantity | ns per call |");
     println!("|---|---|");
     println!("| gear contact evaluation, static laws | {contact_static:.0} |");
@@ -104,20 +105,4 @@ fn rhs_and_jvp(model: planar_mech::Model) -> (usize, f64, f64) {
     let jvp =
         time_per_call(|| dynamics.jacobian_vector(black_box(0.1), black_box(&x), &v, &mut dx));
     (x.len(), rhs, jvp)
-}
-
-/// The paper's car with the Table 1 *DIN 3990 with backlash* laws under the state machine,
-/// rolling at 5 m/s.
-fn full_car() -> planar_mech::Model {
-    let (_, din) = vehicle::tvd::table1()
-        .unwrap()
-        .into_iter()
-        .find(|(stem, _)| *stem == "din3990_backlash")
-        .unwrap();
-    let run = vehicle::tvd::TvdCarRun {
-        initial_speed: 5.0,
-        ..vehicle::tvd::TvdCarRun::paper_maneuver(din)
-    };
-    let drive = vehicle::tvd::TvdParameters::shipped().unwrap();
-    run.model(&drive).unwrap().0
 }

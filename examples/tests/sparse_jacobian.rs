@@ -67,17 +67,8 @@ fn the_cars_compressed_jacobian_is_the_dense_one() {
 /// can lock): the locks couple its members' blocks, and the pattern holds that too.
 #[test]
 fn the_state_machine_cars_compressed_jacobian_is_the_dense_one() {
-    let (_, din) = vehicle::tvd::table1()
-        .unwrap()
-        .into_iter()
-        .find(|(stem, _)| *stem == "din3990_backlash")
-        .unwrap();
-    let run = vehicle::tvd::TvdCarRun {
-        initial_speed: 5.0,
-        ..vehicle::tvd::TvdCarRun::paper_maneuver(din)
-    };
-    let drive = vehicle::tvd::TvdParameters::shipped().unwrap();
-    assert_compressed_equals_dense(run.model(&drive).unwrap().0, 0.05);
+    let car = examples::models::rolling_car::din3990_state_machine_car().unwrap();
+    assert_compressed_equals_dense(car, 0.05);
 }
 
 /// The lossy-gear demos (MSL LossyGearDemo1 and 3, four states, a mesh that sticks and rolls

@@ -5,7 +5,7 @@ use nalgebra::{Cholesky, DMatrix, DVector, Vector2, Vector3};
 
 use crate::block_cholesky::BlockCholesky;
 use crate::body::Motion;
-use crate::elements::{ElementContext, Loads};
+use crate::elements::{ElementContext, ForceElement, Loads};
 use crate::error::{NonFinite, SimulationError};
 use crate::model::Model;
 use crate::tree::{Anchor, Kinematics};
@@ -528,22 +528,13 @@ impl Dynamics {
         let mut changed = vec![];
         for _ in 0..20 {
             self.solve(t, x);
-            let mut any = false;
-            for (i, e) in self.model.elements.iter_mut().enumerate() {
-                let offset = self.state_offsets[i];
-                let ctx = element_context(
-                    t,
-                    &self.kin,
-                    self.lock_moments[i],
-                    &x[offset..offset + e.state_count()],
-                    &[],
-                );
-                if let Some(mode) = e.update_mode(&ctx) {
+            let before = changed.len();
+            self.for_each_element_mut(t, x, |i, e, ctx| {
+                if let Some(mode) = e.update_mode(ctx) {
                     changed.push((i, mode));
-                    any = true;
                 }
-            }
-            if !any {
+            });
+            if changed.len() == before {
                 break;
             }
             self.pin_locks(t, x);
@@ -565,6 +556,18 @@ impl Dynamics {
         // Loads depend on the kinematics alone; the lock moments (friction) are not needed.
         self.update_kinematics(t, x);
         let mut open = false;
+        self.for_each_element_mut(t, x, |_, e, ctx| open |= e.settle_mode(ctx));
+        self.unsettled = open;
+    }
+
+    /// Calls `f` with each element (index, element, its context at (`t`, `x`) from the
+    /// kinematics and lock moments computed last; no body accelerations).
+    fn for_each_element_mut(
+        &mut self,
+        t: f64,
+        x: &[f64],
+        mut f: impl FnMut(usize, &mut dyn ForceElement, &ElementContext),
+    ) {
         for (i, e) in self.model.elements.iter_mut().enumerate() {
             let offset = self.state_offsets[i];
             let ctx = element_context(
@@ -572,11 +575,10 @@ impl Dynamics {
                 &self.kin,
                 self.lock_moments[i],
                 &x[offset..offset + e.state_count()],
-                &self.body_accelerations,
+                &[],
             );
-            open |= e.settle_mode(&ctx);
+            f(i, e.as_mut(), &ctx);
         }
-        self.unsettled = open;
     }
 
     /// The first failure of an element inside the right-hand side since the last call (a law

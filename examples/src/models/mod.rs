@@ -7,6 +7,7 @@ pub mod epicyclic;
 pub mod free_body;
 pub mod lossy_gear;
 pub mod pendulum;
+pub mod rolling_car;
 pub mod scaling;
 pub mod spring_damper;
 pub mod spur_gear;
