@@ -170,11 +170,30 @@ fn manifest(workspace: &Path, name: &str, crates: &[&str]) -> String {
         "serde = { version = \"1\", features = [\"derive\"] }\n\
          serde_json = \"1\"\n\
          typetag = \"0.2\"\n\n\
-         # The workspace's dev profile, so the compiled dependencies are shared.\n\
-         [profile.dev]\n\
-         opt-level = 1\n",
+         # The workspace's dev profile, so the compiled dependencies are shared.\n",
     );
+    s.push_str(&dev_profile(workspace));
     s
+}
+
+/// The workspace manifest's `[profile.dev]` section, verbatim: the fresh crate must build the
+/// dependencies (ours among them) with the same settings to share them (with other settings
+/// cargo builds them all again).
+fn dev_profile(workspace: &Path) -> String {
+    let text = std::fs::read_to_string(workspace.join("Cargo.toml")).expect("workspace manifest");
+    let mut out = String::new();
+    let mut copy = false;
+    for line in text.lines() {
+        if line.starts_with('[') {
+            copy = line == "[profile.dev]";
+        }
+        if copy && !line.starts_with('#') {
+            out.push_str(line);
+            out.push('\n');
+        }
+    }
+    assert!(out.contains("[profile.dev]"), "no [profile.dev] in the workspace manifest");
+    out
 }
 
 /// The target directory this test was built in, so the fresh crate reuses its dependencies:
