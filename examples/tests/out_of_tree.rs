@@ -192,7 +192,10 @@ fn dev_profile(workspace: &Path) -> String {
             out.push('\n');
         }
     }
-    assert!(out.contains("[profile.dev]"), "no [profile.dev] in the workspace manifest");
+    assert!(
+        out.contains("[profile.dev]"),
+        "no [profile.dev] in the workspace manifest"
+    );
     out
 }
 
