@@ -7,10 +7,12 @@
 //!
 //! The crate gets a copy of the workspace's Cargo.lock (the same dependency versions) and builds
 //! into the workspace's target directory with the workspace's dev profile, so it reuses the
-//! compiled dependencies: only the fresh crate itself is compiled (cargo releases its lock on
-//! the target directory before it runs the tests). `GEAR_OUT_OF_TREE_TARGET` overrides the
-//! target directory; a fresh one costs a full dependency build (about 2 min on 2 cores, against
-//! about 5 s when the dependencies are shared).
+//! compiled dependencies whose features agree with the workspace's (cargo releases its lock on
+//! the target directory before it runs the tests). Many do not: a fresh crate's graph is
+//! smaller, so some crates lose features the workspace unifies into them (syn's `extra-traits`,
+//! matrixmultiply's `cgemm`, …) and are compiled again with everything above them — in a fresh
+//! CI run both crates together took 402 s of this test. `GEAR_OUT_OF_TREE_TARGET` overrides the
+//! target directory.
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
