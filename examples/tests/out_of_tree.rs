@@ -11,7 +11,7 @@
 //! the target directory before it runs the tests). Many do not: a fresh crate's graph is
 //! smaller, so some crates lose features the workspace unifies into them (syn's `extra-traits`,
 //! matrixmultiply's `cgemm`, …) and are compiled again with everything above them — in a fresh
-//! CI run both crates together took 402 s of this test. `GEAR_OUT_OF_TREE_TARGET` overrides the
+//! CI runs both crates together took 288–402 s of this test. `GEAR_OUT_OF_TREE_TARGET` overrides the
 //! target directory.
 
 use std::path::{Path, PathBuf};
