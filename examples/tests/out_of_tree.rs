@@ -10,7 +10,7 @@
 //! compiled dependencies whose features agree with the workspace's (cargo releases its lock on
 //! the target directory before it runs the tests). Many do not: a fresh crate's graph is
 //! smaller, so some crates lose features the workspace unifies into them (syn's `extra-traits`,
-//! matrixmultiply's `cgemm`, …) and are compiled again with everything above them — in a fresh
+//! matrixmultiply's `cgemm`, …) and are compiled again with everything above them — in fresh
 //! CI runs both crates together took 288–402 s of this test. `GEAR_OUT_OF_TREE_TARGET` overrides the
 //! target directory.
 
