@@ -63,27 +63,65 @@ impl JacobianPattern {
 
     /// The pattern of `system`'s model in its current modes (the locks active now).
     pub(crate) fn new(system: &Dynamics, mass: &BlockCholesky) -> Self {
-        Self::from_rows(row_dependencies(system, mass, &system.locked()))
+        Self::from_rows(Dependencies::new(system, mass, &system.locked()).rows())
     }
 
     /// The pattern of the current locks together with each lockable element locked alone:
     /// the sparse matrix's, fixed for a run. It covers every mode in which at most one lock
     /// closes beyond the current ones (and those in which the closed locks' groups do not
     /// touch); where more close together, the entries beyond it are left out of the Jacobian.
+    ///
+    /// A lock closing alone merges the groups of its element's rates into one; that adds, to
+    /// the rows of the merged groups' rates and of the auxiliary states of the elements that
+    /// load them, the merged group's dependencies: the union of its parts'. So each lockable
+    /// element costs what its own groups hold, and the envelope of a chain of N lockable
+    /// meshes costs O(N).
     fn lock_envelope(system: &Dynamics, mass: &BlockCholesky) -> Self {
         let now = system.locked();
-        let mut rows = row_dependencies(system, mass, &now);
-        for (e, element) in system.model().elements.iter().enumerate() {
-            if !element.can_lock() || now[e] {
+        let deps = Dependencies::new(system, mass, &now);
+        let mut rows = deps.rows();
+        let n = deps.rates;
+        let mut members: Vec<Vec<usize>> = vec![vec![]; n];
+        for k in 0..n {
+            members[deps.group_of[k]].push(k);
+        }
+        let model = system.model();
+        let offsets = system.state_offsets();
+        // The elements with auxiliary states that load each group.
+        let mut loading: Vec<Vec<usize>> = vec![vec![]; n];
+        for (e, element) in model.elements.iter().enumerate() {
+            if element.state_count() > 0 {
+                for g in deps.groups_of(e) {
+                    loading[g].push(e);
+                }
+            }
+        }
+        for (e, element) in model.elements.iter().enumerate() {
+            let merged = deps.groups_of(e);
+            if !element.can_lock() || now[e] || merged.len() < 2 {
                 continue;
             }
-            let mut alone = now.clone();
-            alone[e] = true;
-            for (row, more) in rows.iter_mut().zip(row_dependencies(system, mass, &alone)) {
-                row.extend(more);
-                row.sort_unstable();
-                row.dedup();
+            let mut union: Vec<usize> = merged
+                .iter()
+                .flat_map(|&g| deps.group_deps[g].iter().copied())
+                .collect();
+            union.sort_unstable();
+            union.dedup();
+            let mut extended: Vec<usize> = merged
+                .iter()
+                .flat_map(|&g| members[g].iter().map(|&k| n + k))
+                .collect();
+            for &other in merged.iter().flat_map(|&g| &loading[g]) {
+                let count = model.elements[other].state_count();
+                extended.extend(offsets[other]..offsets[other] + count);
             }
+            for r in extended {
+                rows[r].extend_from_slice(&union);
+            }
+        }
+        for row in &mut rows {
+            row.sort_unstable();
+            row.dedup();
         }
         Self::from_rows(rows)
     }
@@ -117,100 +155,146 @@ impl JacobianPattern {
     }
 }
 
-/// Per row of f, the columns of x it may depend on (sorted, no repeats), with the elements
-/// of `locked` locked.
-fn row_dependencies(system: &Dynamics, mass: &BlockCholesky, locked: &[bool]) -> Vec<Vec<usize>> {
-    let model = system.model();
-    let tree = &model.tree;
-    let n = tree.dof_count;
-    let size = system.state_count();
-    // The group of each rate: its mass block's, blocks joined by every element that can lock.
-    let mut group: Vec<usize> = (0..n).collect();
-    for rates in mass.blocks() {
-        for &k in rates {
-            group[k] = rates[0];
-        }
-    }
-    let mut root: Vec<usize> = (0..n).collect();
-    fn find(root: &mut [usize], mut k: usize) -> usize {
-        while root[k] != k {
-            root[k] = root[root[k]];
-            k = root[k];
-        }
-        k
-    }
-    let rates_of = |bodies: &[usize]| -> Vec<usize> {
-        let mut r: Vec<usize> = bodies
-            .iter()
-            .flat_map(|&b| tree.bodies[b].dofs.clone())
-            .collect();
-        r.sort_unstable();
-        r.dedup();
-        r
-    };
-    let element_rates: Vec<Vec<usize>> = model.element_bodies.iter().map(|b| rates_of(b)).collect();
-    let join = |root: &mut Vec<usize>, rates: &[usize]| {
-        if let Some((&first, rest)) = rates.split_first() {
-            for &k in rest {
-                let (a, b) = (find(root, group[first]), find(root, group[k]));
-                root[a.max(b)] = a.min(b);
+/// What the derivatives depend on with the elements of a given set locked: the group of every
+/// rate (its mass block's, blocks joined by every locked element) and each group's
+/// dependencies.
+struct Dependencies {
+    /// Number of rates (and of coordinates).
+    rates: usize,
+    /// Number of states.
+    size: usize,
+    /// The rates of each element's bodies (sorted).
+    element_rates: Vec<Vec<usize>>,
+    /// Each element's inputs: its bodies' coordinates and rates, its own states.
+    inputs: Vec<Vec<usize>>,
+    /// The group of each rate (the smallest rate of the group's first block).
+    group_of: Vec<usize>,
+    /// The states each group's rates depend on (sorted, no repeats), by group.
+    group_deps: Vec<Vec<usize>>,
+    /// The first state of each element's auxiliary states, and their number.
+    states: Vec<(usize, usize)>,
+}
+
+impl Dependencies {
+    /// The dependencies of `system`'s derivatives with the elements of `locked` locked.
+    fn new(system: &Dynamics, mass: &BlockCholesky, locked: &[bool]) -> Self {
+        let model = system.model();
+        let tree = &model.tree;
+        let n = tree.dof_count;
+        let mut group: Vec<usize> = (0..n).collect();
+        for rates in mass.blocks() {
+            for &k in rates {
+                group[k] = rates[0];
             }
         }
-    };
-    for (rates, _) in element_rates.iter().zip(locked).filter(|(_, &l)| l) {
-        join(&mut root, rates);
+        let mut root: Vec<usize> = (0..n).collect();
+        fn find(root: &mut [usize], mut k: usize) -> usize {
+            while root[k] != k {
+                root[k] = root[root[k]];
+                k = root[k];
+            }
+            k
+        }
+        let element_rates: Vec<Vec<usize>> = model
+            .element_bodies
+            .iter()
+            .map(|bodies| {
+                let mut r: Vec<usize> = bodies
+                    .iter()
+                    .flat_map(|&b| tree.bodies[b].dofs.iter().copied())
+                    .collect();
+                r.sort_unstable();
+                r.dedup();
+                r
+            })
+            .collect();
+        for (rates, _) in element_rates.iter().zip(locked).filter(|(_, &l)| l) {
+            if let Some((&first, rest)) = rates.split_first() {
+                for &k in rest {
+                    let (a, b) = (find(&mut root, group[first]), find(&mut root, group[k]));
+                    root[a.max(b)] = a.min(b);
+                }
+            }
+        }
+        let group_of: Vec<usize> = (0..n).map(|k| find(&mut root, group[k])).collect();
+        let offsets = system.state_offsets();
+        let states: Vec<(usize, usize)> = model
+            .elements
+            .iter()
+            .enumerate()
+            .map(|(e, element)| (offsets[e], element.state_count()))
+            .collect();
+        let inputs: Vec<Vec<usize>> = element_rates
+            .iter()
+            .zip(&states)
+            .map(|(rates, &(first, count))| {
+                let mut cols: Vec<usize> = rates.iter().flat_map(|&k| [k, n + k]).collect();
+                cols.extend(first..first + count);
+                cols
+            })
+            .collect();
+        let mut deps = Self {
+            rates: n,
+            size: system.state_count(),
+            element_rates,
+            inputs,
+            group_of,
+            group_deps: vec![vec![]; n],
+            states,
+        };
+        for k in 0..n {
+            deps.group_deps[deps.group_of[k]].extend([k, n + k]);
+        }
+        for e in 0..deps.element_rates.len() {
+            for g in deps.groups_of(e) {
+                let inputs = &deps.inputs[e];
+                deps.group_deps[g].extend_from_slice(inputs);
+            }
+        }
+        for d in &mut deps.group_deps {
+            d.sort_unstable();
+            d.dedup();
+        }
+        deps
     }
-    let group_of: Vec<usize> = (0..n).map(|k| find(&mut root, group[k])).collect();
-    // Each element's inputs: its bodies' coordinates and rates, its own states.
-    let offsets = system.state_offsets();
-    let inputs: Vec<Vec<usize>> = element_rates
-        .iter()
-        .enumerate()
-        .map(|(e, rates)| {
-            let mut cols: Vec<usize> = rates.iter().flat_map(|&k| [k, n + k]).collect();
-            let count = model.elements[e].state_count();
-            cols.extend(offsets[e]..offsets[e] + count);
-            cols
-        })
-        .collect();
-    // Each group's dependencies.
-    let mut group_deps: Vec<Vec<usize>> = vec![vec![]; n];
-    for k in 0..n {
-        group_deps[group_of[k]].extend([k, n + k]);
-    }
-    for (e, rates) in element_rates.iter().enumerate() {
-        let mut groups: Vec<usize> = rates.iter().map(|&k| group_of[k]).collect();
+
+    /// The groups of element `e`'s rates (sorted, no repeats).
+    fn groups_of(&self, e: usize) -> Vec<usize> {
+        let mut groups: Vec<usize> = self.element_rates[e]
+            .iter()
+            .map(|&k| self.group_of[k])
+            .collect();
         groups.sort_unstable();
         groups.dedup();
-        for g in groups {
-            group_deps[g].extend_from_slice(&inputs[e]);
-        }
+        groups
     }
-    for d in &mut group_deps {
-        d.sort_unstable();
-        d.dedup();
-    }
-    let mut rows: Vec<Vec<usize>> = vec![vec![]; size];
-    for k in 0..n {
-        rows[k] = vec![n + k];
-        rows[n + k] = group_deps[group_of[k]].clone();
-    }
-    for (e, rates) in element_rates.iter().enumerate() {
-        let count = model.elements[e].state_count();
-        if count == 0 {
-            continue;
+
+    /// Per row of f, the columns of x it may depend on (sorted, no repeats):
+    /// q̇_k on u_k, u̇_k on its group's dependencies, an element's ż on its inputs and on the
+    /// dependencies of its bodies' groups (it may read their accelerations).
+    fn rows(&self) -> Vec<Vec<usize>> {
+        let n = self.rates;
+        let mut rows: Vec<Vec<usize>> = vec![vec![]; self.size];
+        for k in 0..n {
+            rows[k] = vec![n + k];
+            rows[n + k] = self.group_deps[self.group_of[k]].clone();
         }
-        let mut deps = inputs[e].clone();
-        for &k in rates {
-            deps.extend_from_slice(&group_deps[group_of[k]]);
+        for (e, &(first, count)) in self.states.iter().enumerate() {
+            if count == 0 {
+                continue;
+            }
+            let mut deps = self.inputs[e].clone();
+            for g in self.groups_of(e) {
+                deps.extend_from_slice(&self.group_deps[g]);
+            }
+            deps.sort_unstable();
+            deps.dedup();
+            for row in &mut rows[first..first + count] {
+                *row = deps.clone();
+            }
         }
-        deps.sort_unstable();
-        deps.dedup();
-        for row in &mut rows[offsets[e]..offsets[e] + count] {
-            *row = deps.clone();
-        }
+        rows
     }
-    rows
 }
 
 /// A greedy colouring of the columns: each column takes the smallest colour of no column
@@ -288,5 +372,126 @@ impl Dynamics {
         }
         self.jacobian_seed = seed;
         self.jacobian_product = product;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::HOUSING;
+    use crate::{BearingFriction, BodySpec, GearMesh, Joint, Model, ModelBuilder, Motor, Signal};
+    use gear_core::{GearContact, PairGeometry, WheelParameters};
+
+    /// The envelope by its definition: the union of the patterns with each lockable element
+    /// locked alone beside the current locks.
+    fn envelope_by_union(system: &Dynamics) -> JacobianPattern {
+        let mass = system.mass_blocks();
+        let now = system.locked();
+        let mut rows = Dependencies::new(system, mass, &now).rows();
+        for (e, element) in system.model().elements.iter().enumerate() {
+            if element.can_lock() && !now[e] {
+                let mut alone = now.clone();
+                alone[e] = true;
+                let more = Dependencies::new(system, mass, &alone).rows();
+                for (row, more) in rows.iter_mut().zip(more) {
+                    row.extend(more);
+                    row.sort_unstable();
+                    row.dedup();
+                }
+            }
+        }
+        JacobianPattern::from_rows(rows)
+    }
+
+    /// A mesh of `teeth` with stiction (fixed efficiency), internal wheel B where `internal`.
+    fn mesh(name: &str, a: (&str, u32), b: (&str, u32), internal: bool) -> (GearMesh, f64) {
+        let wheel = |teeth, internal: bool| {
+            let alpha = 20f64.to_radians();
+            if internal {
+                WheelParameters::internal(teeth, 2e-3, alpha, 0.02)
+            } else {
+                WheelParameters::external(teeth, 2e-3, alpha, 0.02)
+            }
+        };
+        let pair = PairGeometry::new(
+            wheel(a.1, false).build(a.0).unwrap(),
+            wheel(b.1, internal).build(b.0).unwrap(),
+        )
+        .unwrap();
+        let distance = pair.nominal_centre_distance;
+        let contact = GearContact::new(
+            pair,
+            Box::new(gear_friction::FixedEfficiency::default()) as Box<dyn gear_core::FrictionLaw>,
+            Box::new(gear_elasticity::Linear::default()) as Box<dyn gear_core::StiffnessLaw>,
+            Box::new(gear_forcing::NoError) as Box<dyn gear_core::ForcingError>,
+        );
+        (GearMesh::new(name, a.0, b.0, contact), distance)
+    }
+
+    /// A planetary set (sun, carrier with a bearing friction, planet on the carrier, ring on
+    /// a bearing) with its two meshes separate and lockable, beside a chain of three spur
+    /// wheels whose first is driven by a motor (an element with a state of its own, which a
+    /// lock of the first mesh couples to the third wheel): every kind of group the envelope
+    /// merges.
+    fn model() -> Model {
+        let (sun_planet, arm) = mesh("sp", ("sun", 20), ("planet", 20), false);
+        let (planet_ring, _) = mesh("pr", ("planet", 20), ("ring", 60), true);
+        let (spur, distance) = mesh("spur", ("w1", 24), ("w2", 36), false);
+        let (spur2, _) = mesh("spur2", ("w2", 36), ("w3", 24), false);
+        let revolute = |name: &str, parent: &str, x: f64| {
+            BodySpec::new(name, 0.5, 1e-3, parent, Joint::revolute(x, 0.0))
+        };
+        let mut m = ModelBuilder::new();
+        m.body(revolute("sun", HOUSING, 0.0))
+            .body(revolute("carrier", HOUSING, 0.0))
+            .body(revolute("planet", "carrier", arm))
+            .body(revolute("ring", HOUSING, 0.0))
+            .body(revolute("w1", HOUSING, 1.0))
+            .body(revolute("w2", HOUSING, 1.0 + distance))
+            .body(revolute("w3", HOUSING, 1.0 + 2.0 * distance))
+            .element(sun_planet)
+            .element(planet_ring)
+            .element(spur)
+            .element(spur2)
+            .element(BearingFriction::new(
+                "bearing",
+                "carrier",
+                HOUSING,
+                vec![[0.0, 0.1]],
+                1.2,
+            ))
+            .element(Motor::new(
+                "motor",
+                "w1",
+                HOUSING,
+                Signal::constant(1.0),
+                1e-3,
+            ));
+        m.build().unwrap()
+    }
+
+    /// The envelope merged group by group is the union of the patterns of each lock alone,
+    /// entry for entry, in the modes the model starts in (some locks closed) and with every
+    /// element sliding.
+    #[test]
+    fn the_envelope_is_the_union_of_the_single_locks() {
+        let mut system = Dynamics::new(model());
+        let mut x = system.initial_state();
+        system.update_modes(0.0, &mut x);
+        let locked = system.locked();
+        assert!(locked.iter().any(|&l| l) && !locked.iter().all(|&l| l));
+        let envelope = JacobianPattern::lock_envelope(&system, system.mass_blocks());
+        assert_eq!(envelope.entries, envelope_by_union(&system).entries);
+        assert!(envelope.covers(&system.jacobian_pattern()));
+        // The same model turning: nothing stuck.
+        let rates = system.model().tree.dof_count;
+        x[rates..2 * rates].fill(1.0);
+        let mut turning = Dynamics::new(model());
+        turning.update_modes(0.0, &mut x);
+        assert!(turning.locked().iter().all(|&l| !l));
+        let envelope = JacobianPattern::lock_envelope(&turning, turning.mass_blocks());
+        assert_eq!(envelope.entries, envelope_by_union(&turning).entries);
+        let pattern = turning.jacobian_pattern();
+        assert!(envelope.covers(&pattern) && envelope.entries.len() > pattern.entries.len());
     }
 }
