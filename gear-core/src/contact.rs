@@ -10,7 +10,7 @@ use crate::backlash::{self, FlankMode};
 use crate::error::GearError;
 use crate::kinematics::{MeshKinematics, WheelState};
 use crate::laws::{Compression, ForcingError, FrictionLaw, MeshState, StiffnessLaw};
-use crate::pair::PairGeometry;
+use crate::pair::{MeshGeometry, PairGeometry};
 use crate::parameter::require_non_negative;
 
 /// Force and torque on one wheel centre, world frame.
@@ -141,6 +141,9 @@ where
     forcing: Box<E>,
     assembly_offset: f64,
     clearance: bool,
+    /// The working geometry at the assembled centre distance: reused by every evaluation at
+    /// exactly that distance (wheels on fixed axes), computed afresh at any other.
+    assembled_geometry: Option<MeshGeometry>,
 }
 
 /// Cloneable for boxed trait objects and concrete laws alike (the laws are `DynClone`).
@@ -162,6 +165,7 @@ where
             forcing: self.forcing.clone(),
             assembly_offset: self.assembly_offset,
             clearance: self.clearance,
+            assembled_geometry: self.assembled_geometry,
         }
     }
 }
@@ -182,6 +186,7 @@ where
             forcing,
             assembly_offset: 0.0,
             clearance: false,
+            assembled_geometry: None,
         }
     }
 
@@ -224,6 +229,7 @@ where
         }
         self.assembly_offset = MeshKinematics::raw_transmission(&self.pair, a, b);
         self.clearance = self.backlash > 0.0 || g.geometric_clearance > 1e-9 * self.pair.base_pitch;
+        self.assembled_geometry = Some(g);
         Ok(())
     }
 
@@ -276,7 +282,13 @@ where
         a: &WheelState,
         b: &WheelState,
     ) -> Result<(MeshKinematics, f64), GearError> {
-        let kin = MeshKinematics::new(&self.pair, a, b, self.assembly_offset)?;
+        let kin = MeshKinematics::with_known_geometry(
+            &self.pair,
+            a,
+            b,
+            self.assembly_offset,
+            self.assembled_geometry.as_ref(),
+        )?;
         let f = self
             .forcing
             .evaluate(kin.angle_a, kin.angle_b, &self.pair.constants);
@@ -306,7 +318,13 @@ where
         modes: MeshModes,
     ) -> Result<MeshEvaluation, GearError> {
         let (mode, friction) = (modes.flank, modes.friction);
-        let mut kin = MeshKinematics::new(&self.pair, a, b, self.assembly_offset)?;
+        let mut kin = MeshKinematics::with_known_geometry(
+            &self.pair,
+            a,
+            b,
+            self.assembly_offset,
+            self.assembled_geometry.as_ref(),
+        )?;
         let g = kin.geometry;
         let forcing = self
             .forcing

@@ -82,9 +82,25 @@ impl MeshKinematics {
         b: &WheelState,
         assembly_offset: f64,
     ) -> Result<Self, GearError> {
+        Self::with_known_geometry(pair, a, b, assembly_offset, None)
+    }
+
+    /// [`MeshKinematics::new`], taking the working geometry from `known` where the centre
+    /// distance is exactly `known`'s (the same bits: the geometry is a function of the
+    /// distance alone, so the result is the same) instead of computing it again.
+    pub fn with_known_geometry(
+        pair: &PairGeometry,
+        a: &WheelState,
+        b: &WheelState,
+        assembly_offset: f64,
+        known: Option<&MeshGeometry>,
+    ) -> Result<Self, GearError> {
         let d = b.position - a.position;
         let distance = d.norm();
-        let geometry = pair.at_centre_distance(distance)?;
+        let geometry = match known {
+            Some(g) if g.centre_distance.to_bits() == distance.to_bits() => *g,
+            _ => pair.at_centre_distance(distance)?,
+        };
         let e = d / distance;
         let normal = Vector2::new(-e.y, e.x);
         let dv = b.velocity - a.velocity;
@@ -161,6 +177,23 @@ mod tests {
                 k.transmission
             );
         }
+    }
+
+    /// A known geometry is taken only at exactly its centre distance, and then gives what
+    /// computing it gives; at another distance the geometry is computed for that distance.
+    #[test]
+    fn a_known_geometry_serves_its_own_centre_distance_only() {
+        let p = pair();
+        let a = p.nominal_centre_distance;
+        let known = p.at_centre_distance(a).unwrap();
+        let (wa, wb) = (state(0.0, 0.0, 0.1), state(a, 0.0, -0.05));
+        let computed = MeshKinematics::new(&p, &wa, &wb, 0.0).unwrap();
+        let reused = MeshKinematics::with_known_geometry(&p, &wa, &wb, 0.0, Some(&known)).unwrap();
+        assert_eq!(computed, reused);
+        let opened = state(a + 1e-4, 0.0, -0.05);
+        let k = MeshKinematics::with_known_geometry(&p, &wa, &opened, 0.0, Some(&known)).unwrap();
+        assert_eq!(k.geometry, p.at_centre_distance(a + 1e-4).unwrap());
+        assert!(k.geometry.pressure_angle > known.pressure_angle);
     }
 
     #[test]
