@@ -40,7 +40,8 @@ fn model() -> String {
   "elements": [
     {{"element": "gear_set", "name": "set", "meshes": [
       {{"name": "sun_planet", "wheel_a": {sun}, "wheel_b": {planet}, "friction": {coulomb}, "stiffness": {linear}}},
-      {{"name": "planet_ring", "wheel_a": {planet}, "wheel_b": {ring}, "friction": {coulomb}, "stiffness": {linear}}}]}},
+      {{"name": "planet_ring", "wheel_a": {planet}, "wheel_b": {ring}, "friction": {coulomb}, "stiffness": {linear}}}],
+      "lock_between": ["sun", "ring"]}},
     {{"element": "gear_mesh", "name": "pair", "wheel_a": {pinion}, "wheel_b": {gear}, "friction": {coulomb},
       "stiffness": {linear}, "backlash": 1e-4}},
     {{"element": "bearing_friction", "name": "bearing", "rotor": "sun", "table": [[0.0, 0.01], [10.0, 0.02]], "peak": 1.2}},

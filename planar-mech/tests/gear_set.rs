@@ -85,15 +85,14 @@ fn a_one_mesh_set_is_the_mesh() {
     );
 }
 
+/// No-load torque τ₀ of each mesh of the planetary set, N·m.
+const TAU0: f64 = 0.2;
+
 /// Sun 20, planet 20, fixed ring 60, free carrier; each mesh holds a no-load torque τ₀
-/// (LossyGear table, η = 1). A slow torque ramp on the sun: while stuck no mesh slides (the
-/// wheels move only by the teeth's elastic deflection); the set breaks away when the sun torque's virtual power on the set's motion
-/// reaches the summed limits, τ_s ∂ω_s/∂w = Σ |r_i| L_i. With L_i = τ₀ /(1 + k/i) this is
-/// τ_s = τ₀ (1 + z_s/z_p)/(1 + z_s/z_r) = 1.5 τ₀ — twice what the sun–planet mesh alone
-/// would hold (0.75 τ₀).
-#[test]
-fn the_set_holds_up_to_the_summed_limits_of_its_meshes() {
-    let tau0 = 0.2;
+/// (LossyGear table, η = 1); a torque ramp of 1 N·m/s on the sun. The set's lock between the
+/// wheels `lock_between` (default: the first mesh's).
+fn planetary(lock_between: Option<[&str; 2]>) -> ModelBuilder {
+    let tau0 = TAU0;
     let law = || {
         Box::new(LossTable::new(vec![[0.0, 1.0, 1.0, tau0, tau0]]).unwrap()) as Box<dyn FrictionLaw>
     };
@@ -132,16 +131,20 @@ fn the_set_holds_up_to_the_summed_limits_of_its_meshes() {
             angle: 0.0,
         },
     ))
-    .element(
-        GearSet::new(
+    .element({
+        let set = GearSet::new(
             "set",
             vec![
                 GearMesh::new("sp", "sun", "planet", contact(sun_planet, law())),
                 GearMesh::new("pr", "planet", "ring", contact(planet_ring, law())),
             ],
         )
-        .with_speed_threshold(SET_SPEED_THRESHOLD),
-    )
+        .with_speed_threshold(SET_SPEED_THRESHOLD);
+        match lock_between {
+            Some([p, q]) => set.with_lock_between(p, q),
+            None => set,
+        }
+    })
     .element(AppliedTorque::new(
         "drive",
         "sun",
@@ -152,10 +155,21 @@ fn the_set_holds_up_to_the_summed_limits_of_its_meshes() {
             start_time: 0.0,
         },
     ));
+    m
+}
+
+/// The planetary set under its ramp: while stuck no mesh slides (the wheels move only by the
+/// teeth's elastic deflection); the set breaks away when the sun torque's virtual power on
+/// the set's motion reaches the summed limits, τ_s ∂ω_s/∂w = Σ |r_i| L_i. With
+/// L_i = τ₀ /(1 + k/i) this is τ_s = τ₀ (1 + z_s/z_p)/(1 + z_s/z_r) = 1.5 τ₀ — twice what the
+/// sun–planet mesh alone would hold (0.75 τ₀). After the first tooth vibrations the set
+/// slides steadily, every mesh the set's way.
+fn holds_up_to_the_summed_limits(lock_between: Option<[&str; 2]>) -> Run {
+    let tau0 = TAU0;
     let end: f64 = std::env::var("END")
         .map(|v| v.parse().unwrap())
         .unwrap_or(0.5);
-    let run = run(m.build().unwrap(), end);
+    let run = run(planetary(lock_between).build().unwrap(), end);
     let t = break_away(&run, "set").unwrap();
     println!(
         "break-away at {t} s: {} events, the last at {:?}",
@@ -189,6 +203,46 @@ fn the_set_holds_up_to_the_summed_limits_of_its_meshes() {
     assert!(w_sp > 0.0 && w_pr < 0.0);
     assert!((w_pr / w_sp + 1.0 / 3.0).abs() < 1e-3, "{}", w_pr / w_sp);
     assert!(run.last("set.mode").unwrap() == 1.0);
+    run
+}
+
+#[test]
+fn the_set_holds_up_to_the_summed_limits_of_its_meshes() {
+    holds_up_to_the_summed_limits(None);
+}
+
+/// Held between the sun and the ring instead of across the sun–planet mesh, the set has the
+/// same limit (the lock moment is referred to the first mesh by rigid rolling) and holds
+/// and slides the same way. The planet's tooth vibration after the break-away is in neither
+/// its speed nor its lock: it sticks and slips three times in all (held across the sun–planet
+/// mesh, ≈ 700 times in the 0.1 ms after the break-away).
+#[test]
+fn held_between_sun_and_ring_the_set_has_the_same_limit() {
+    let run = holds_up_to_the_summed_limits(Some(["sun", "ring"]));
+    let switches = run
+        .events
+        .iter()
+        .filter(|e| e.element == "set" && matches!(e.mode, "forward" | "stuck" | "backward"))
+        .count();
+    assert!(switches <= 3, "{switches} switches: {:?}", run.events);
+}
+
+/// The lock's wheels must be wheels of the set that turn at different rates in rigid
+/// rolling: the error names the set, the field and the wheels.
+#[test]
+fn a_lock_between_wheels_that_cannot_hold_the_set_is_an_error() {
+    for (wheels, expected) in [
+        (["sun", "carrier"], "`carrier` is not a wheel"),
+        (["planet", "planet"], "turn together"),
+    ] {
+        let err = planetary(Some(wheels)).build().unwrap_err();
+        println!("{err}");
+        assert!(
+            matches!(&err, ModelError::InvalidElement { element, reason }
+            if element == "set" && reason.contains("lock_between") && reason.contains(expected)),
+            "{err}"
+        );
+    }
 }
 
 /// Meshes that share no wheel are no set: the error names the set and the mesh.

@@ -110,6 +110,10 @@ pub struct GearSetSpec {
     /// Hysteresis of the set's stick-slip guards, rad/s (default: the element's).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub speed_threshold: Option<f64>,
+    /// Two wheels (bodies of the meshes) between which the set's internal motion is measured
+    /// and held, e.g. a differential's two suns (default: the first mesh's wheels).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub lock_between: Option<[String; 2]>,
 }
 
 /// Why a mesh cannot be built: the field (relative to the mesh) and the message.
@@ -155,6 +159,9 @@ impl GearSetSpec {
         let mut set = GearSet::new(&self.name, meshes);
         if let Some(w) = self.speed_threshold {
             set = set.with_speed_threshold(w);
+        }
+        if let Some([p, q]) = &self.lock_between {
+            set = set.with_lock_between(p, q);
         }
         Ok(set)
     }

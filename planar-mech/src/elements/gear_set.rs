@@ -20,19 +20,31 @@ use crate::GearMesh;
 /// r_bA ω'_A ± r_bB ω'_B = 0 in the carrier frame (ω' = ω − ω_carrier). One stuck mesh
 /// already locks the set, so the set has one Forward / Stuck / Backward machine, on the first
 /// mesh's ω_A − ω_B, instead of one per mesh (why: docs/decisions.md §16):
-/// - stuck, the first mesh's wheels are locked (the lock moment M is solved with the
-///   accelerations; the stiff teeth hold the rest of the set) and the set holds while
-///   −L_b ≤ M ≤ L_f, the limits of all meshes referred to the first by virtual work:
-///   L_f = Σ_i |r_i| L_i(sign(r_i)), L_b likewise;
+/// - the set's speed w is the first mesh's ω_A − ω_B or, with
+///   [`GearSet::with_lock_between`], the relative rate of two chosen wheels of the set
+///   scaled to it by rigid rolling, w = s (ω_P − ω_Q);
+/// - stuck, those two wheels are locked (the lock moment m is solved with the accelerations;
+///   the stiff teeth hold the rest of the set; M = m / s in the first mesh's coordinate) and
+///   the set holds while −L_b ≤ M ≤ L_f, the limits of all meshes referred to the first by
+///   virtual work: L_f = Σ_i |r_i| L_i(sign(r_i)), L_b likewise;
 /// - sliding, each mesh applies its law's sliding friction in its direction sign(r_i)·d.
 ///
-/// The meshes the lock does not hold move by their elastic deflection while the set is stuck
-/// (≈ 1e-5 rad/s under a load ramp); a set of several meshes therefore keeps the hysteresis
-/// w_small on sliding (it ends past ∓w_small, not at the zero crossing as a single mesh's does:
-/// the first mesh's w carries that creep and vibration and would cross zero at once after a
-/// break-away, docs/decisions.md §26). w_small should exceed the creep, or a mesh may slide
-/// against the set's direction right after a break-away (its friction then briefly feeds
-/// power in).
+/// The wheels the lock does not hold move by their elastic deflection while the set is stuck
+/// (≈ 1e-5 rad/s under a load ramp); a set of several meshes held across its first mesh
+/// therefore keeps the hysteresis w_small on sliding (it ends past ∓w_small, not at the zero
+/// crossing as a single mesh's does: the first mesh's w carries that creep and vibration and
+/// would cross zero at once after a break-away, docs/decisions.md §26). w_small should exceed
+/// the creep, or a mesh may slide against the set's direction right after a break-away (its
+/// friction then briefly feeds power in). Held between two chosen wheels, the set slides
+/// until the zero crossing of their w, which carries no creep: the lock holds it at zero.
+///
+/// Which two wheels hold the set is a modelling choice, and it matters where the set's
+/// driving moment sits near its limit: every stick steps the friction moment from its
+/// sliding value to the holding one, the teeth the lock does not pin ring, and their
+/// vibration in the lock moment can break the set away again within microseconds. On the
+/// TVD rig the first mesh's lock re-sticks in such bursts at the zero crossings of the
+/// differential speed and the suns' lock does not; in the car's stick-slip study it is the
+/// other way round (docs/decisions.md §35).
 ///
 /// Flank (backlash) and load-direction modes stay per mesh. Requires the meshes to form one
 /// connected set whose centre lines turn together (one carrier); channels and events are the
@@ -45,6 +57,16 @@ pub struct GearSet {
     ratios: Vec<f64>,
     friction: Option<StickSlip>,
     speed_threshold: f64,
+    lock_between: Option<[String; 2]>,
+    coordinate: LockCoordinate,
+}
+
+/// The relative rotation a set's machine slides on and its lock holds: ω_P − ω_Q of two of
+/// its wheels, w = scale (ω_P − ω_Q) in the first mesh's ω_A − ω_B.
+#[derive(Debug, Clone, Copy)]
+struct LockCoordinate {
+    wheels: (Anchor, Anchor),
+    scale: f64,
 }
 
 impl GearSet {
@@ -56,12 +78,29 @@ impl GearSet {
             ratios: vec![],
             friction: None,
             speed_threshold: 1e-6,
+            lock_between: None,
+            coordinate: LockCoordinate {
+                wheels: (Anchor::Housing, Anchor::Housing),
+                scale: 1.0,
+            },
         }
     }
 
+    /// Measures and holds the set's internal motion between the wheels `p` and `q` of the set
+    /// (bodies of its meshes) instead of the first mesh's: the set's speed is their relative
+    /// rate scaled by rigid rolling to the first mesh's, stuck, the lock holds them, and
+    /// sliding ends at the zero crossing. For heavy members, such as a differential's two
+    /// suns, the speed and the lock carry no light planet's tooth vibration. The two must
+    /// turn at different rates in rigid rolling.
+    pub fn with_lock_between(mut self, p: &str, q: &str) -> Self {
+        self.lock_between = Some([p.into(), q.into()]);
+        self
+    }
+
     /// Sets the hysteresis w_small (rad/s) of the set's stick-slip guards (default 1e-6 rad/s):
-    /// the set starts stuck within ±w_small and, with several meshes, stops sliding past
-    /// ∓w_small (a one-mesh set is its mesh: sliding ends at the zero crossing).
+    /// the set starts stuck within ±w_small and, with several meshes held across the first,
+    /// stops sliding past ∓w_small (a one-mesh set is its mesh, and a set held between two
+    /// chosen wheels stops at the zero crossing).
     pub fn with_speed_threshold(mut self, speed_threshold: f64) -> Self {
         self.speed_threshold = speed_threshold;
         self
@@ -77,8 +116,9 @@ impl GearSet {
         self.friction.map(|f| f.state)
     }
 
-    /// Relative-rotation ratios r_i = (ω_A − ω_B)_i / (ω_A − ω_B)_0 of rigid rolling.
-    fn rolling_ratios(&self) -> Result<Vec<f64>, ModelError> {
+    /// Every wheel's rate in the carrier frame in rigid rolling, the first mesh's wheel A
+    /// turning at 1.
+    fn rolling_rates(&self) -> Result<HashMap<Anchor, f64>, ModelError> {
         let invalid = |reason: String| ModelError::InvalidElement {
             element: self.name.clone(),
             reason,
@@ -113,12 +153,62 @@ impl GearSet {
                 )));
             }
         }
-        let relative = |m: &GearMesh| {
-            let [a, b] = m.anchors();
-            rate[&a] - rate[&b]
+        Ok(rate)
+    }
+
+    /// The set's lock coordinate from the rigid rolling rates: the chosen wheels' (which must
+    /// be wheels of the set and turn at different rates) or the first mesh's.
+    fn lock_coordinate(
+        &self,
+        bodies: &BodyTable,
+        rate: &HashMap<Anchor, f64>,
+    ) -> Result<LockCoordinate, ModelError> {
+        let [a, b] = self.meshes[0].anchors();
+        let first = rate[&a] - rate[&b];
+        let Some([p, q]) = &self.lock_between else {
+            return Ok(LockCoordinate {
+                wheels: (a, b),
+                scale: 1.0,
+            });
         };
-        let first = relative(&self.meshes[0]);
-        Ok(self.meshes.iter().map(|m| relative(m) / first).collect())
+        let invalid = |reason: String| ModelError::InvalidElement {
+            element: self.name.clone(),
+            reason,
+        };
+        let wheel = |name: &str| {
+            let anchor = bodies.resolve(&self.name, name)?;
+            rate.get(&anchor).map(|&r| (anchor, r)).ok_or_else(|| {
+                invalid(format!(
+                    "lock_between: `{name}` is not a wheel of the set's meshes"
+                ))
+            })
+        };
+        let ((pa, rp), (qa, rq)) = (wheel(p)?, wheel(q)?);
+        if (rp - rq).abs() <= 1e-9 * first.abs() {
+            return Err(invalid(format!(
+                "lock_between: `{p}` and `{q}` turn together in rigid rolling (relative rate \
+                 {} of the first mesh's)",
+                (rp - rq) / first
+            )));
+        }
+        Ok(LockCoordinate {
+            wheels: (pa, qa),
+            scale: first / (rp - rq),
+        })
+    }
+
+    /// The context the meshes see: the lock moment in the first mesh's coordinate.
+    fn mesh_context<'a>(&self, ctx: &ElementContext<'a>) -> ElementContext<'a> {
+        ElementContext {
+            lock_moment: ctx.lock_moment / self.coordinate.scale,
+            ..*ctx
+        }
+    }
+
+    /// The set's speed w (rad/s) in the first mesh's coordinate.
+    fn speed(&self, ctx: &ElementContext) -> f64 {
+        let (p, q) = self.coordinate.wheels;
+        self.coordinate.scale * ctx.relative_rotation(p, q).1
     }
 
     /// Hands each mesh its friction state from the set's.
@@ -135,21 +225,18 @@ impl GearSet {
         }
     }
 
-    /// The first mesh's ω_A − ω_B (rad/s), the set's lock moment and its static limits (N·m)
-    /// forward and backward, all in that coordinate.
+    /// The set's speed w (rad/s), its lock moment and its static limits (N·m) forward and
+    /// backward, all in the first mesh's ω_A − ω_B.
     fn friction_terms(&self, ctx: &ElementContext) -> Result<(f64, f64, f64, f64), ElementError> {
-        let moment = ctx.lock_moment;
-        let (mut w, mut forward, mut backward) = (0.0, 0.0, 0.0);
-        for (i, (m, r)) in self.meshes.iter().zip(&self.ratios).enumerate() {
-            let (w_i, f_i, b_i) = m.friction_terms(&m.evaluate(ctx)?, ctx);
-            if i == 0 {
-                w = w_i;
-            }
+        let ctx = &self.mesh_context(ctx);
+        let (mut forward, mut backward) = (0.0, 0.0);
+        for (m, r) in self.meshes.iter().zip(&self.ratios) {
+            let (_, f_i, b_i) = m.friction_terms(&m.evaluate(ctx)?, ctx);
             let (ahead, behind) = if *r >= 0.0 { (f_i, b_i) } else { (b_i, f_i) };
             forward += r.abs() * ahead;
             backward += r.abs() * behind;
         }
-        Ok((w, moment, forward, backward))
+        Ok((self.speed(ctx), ctx.lock_moment, forward, backward))
     }
 }
 
@@ -167,7 +254,14 @@ impl ForceElement for GearSet {
         }
         require_positive(Dotted(&self.name, "speed_threshold"), self.speed_threshold)?;
         self.meshes.iter_mut().try_for_each(|m| m.bind(bodies))?;
-        self.ratios = self.rolling_ratios()?;
+        let rate = self.rolling_rates()?;
+        let relative = |m: &GearMesh| {
+            let [a, b] = m.anchors();
+            rate[&a] - rate[&b]
+        };
+        let first = relative(&self.meshes[0]);
+        self.ratios = self.meshes.iter().map(|m| relative(m) / first).collect();
+        self.coordinate = self.lock_coordinate(bodies, &rate)?;
         Ok(())
     }
 
@@ -182,10 +276,10 @@ impl ForceElement for GearSet {
             m.prepare(reference, initial)?;
         }
         self.friction = self.meshes.iter().any(GearMesh::has_stiction).then(|| {
-            let [a, b] = self.meshes[0].anchors();
-            let w = initial.relative_rotation(a, b).1;
-            // Members beside the locked mesh creep and vibrate: sliding ends past ∓w_small.
-            if self.meshes.len() > 1 {
+            let w = self.speed(initial);
+            // Members beside the locked mesh creep and vibrate in its w: sliding ends past
+            // ∓w_small. A chosen pair's w is held at zero while stuck: the zero crossing.
+            if self.meshes.len() > 1 && self.lock_between.is_none() {
                 StickSlip::with_hysteresis(w, self.speed_threshold)
             } else {
                 StickSlip::new(w, self.speed_threshold)
@@ -212,12 +306,14 @@ impl ForceElement for GearSet {
     }
 
     fn excitations(&self, ctx: &ElementContext, out: &mut Vec<(String, f64)>) {
+        let ctx = &self.mesh_context(ctx);
         for mesh in &self.meshes {
             mesh.excitations(ctx, out);
         }
     }
 
     fn record(&self, ctx: &ElementContext, out: &mut Vec<f64>) {
+        let ctx = &self.mesh_context(ctx);
         for m in &self.meshes {
             m.record(ctx, out);
         }
@@ -230,10 +326,11 @@ impl ForceElement for GearSet {
     }
 
     fn guards(&self, ctx: &ElementContext, out: &mut [f64]) {
+        let mesh_ctx = &self.mesh_context(ctx);
         let mut i = 0;
         for m in &self.meshes {
             let n = m.guard_count();
-            m.guards(ctx, &mut out[i..i + n]);
+            m.guards(mesh_ctx, &mut out[i..i + n]);
             i += n;
         }
         if let (Some(f), Ok((w, moment, forward, backward))) =
@@ -244,9 +341,10 @@ impl ForceElement for GearSet {
     }
 
     fn update_mode(&mut self, ctx: &ElementContext) -> Option<&'static str> {
+        let mesh_ctx = &self.mesh_context(ctx);
         let mut changed = None;
         for m in &mut self.meshes {
-            if let Some(name) = m.update_mode(ctx) {
+            if let Some(name) = m.update_mode(mesh_ctx) {
                 changed = Some(name);
             }
         }
@@ -265,9 +363,10 @@ impl ForceElement for GearSet {
     }
 
     fn settle_mode(&mut self, ctx: &ElementContext) -> bool {
+        let mesh_ctx = &self.mesh_context(ctx);
         let mut open = false;
         for m in &mut self.meshes {
-            open |= m.settle_mode(ctx); // every mesh, not only up to the first open one
+            open |= m.settle_mode(mesh_ctx); // every mesh, not only up to the first open one
         }
         open
     }
@@ -281,9 +380,8 @@ impl ForceElement for GearSet {
     }
 
     fn lock(&self) -> Option<(Anchor, Anchor)> {
-        self.friction.filter(StickSlip::is_stuck).map(|_| {
-            let [a, b] = self.meshes[0].anchors();
-            (a, b)
-        })
+        self.friction
+            .filter(StickSlip::is_stuck)
+            .map(|_| self.coordinate.wheels)
     }
 }
