@@ -290,7 +290,8 @@ fn work(
     let system = RefCell::new(system);
     let mut x0 = system.borrow().initial_state();
     let end = options.end_time;
-    let started = start(&system, 0.0, &mut x0, options, None).and_then(|recorder| {
+    // The recorder keeps the start's rows and the event log: the master takes the outputs.
+    let started = start(&system, 0.0, &mut x0, options, None, 2).and_then(|recorder| {
         let mut stops = system.borrow().breakpoints(0.0, end);
         stops.reverse();
         let session = Session {

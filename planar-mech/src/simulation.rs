@@ -311,7 +311,9 @@ fn run_from(
     options.validate()?;
     let system = RefCell::new(system);
     let mut x0 = x0;
-    let recorder = start(&system, t0, &mut x0, options, selection)?;
+    // The output grid's rows, reserved so that the columns do not grow by copying.
+    let grid_rows = ((options.end_time - t0) / options.output_interval).max(0.0) + 2.0;
+    let recorder = start(&system, t0, &mut x0, options, selection, grid_rows as usize)?;
     let initial_points = snapshots.iter().filter(|&&t| t <= t0);
     let mut points: Vec<OperatingPoint> = initial_points
         .map(|_| OperatingPoint::new(t0, x0.clone(), system.borrow().clone()))
@@ -335,15 +337,17 @@ fn run_from(
 /// The start of a run at `t0`: the channel contract checked and consistent initial modes (a
 /// mesh at rest may be stuck, or slide at once), logged as events at the start with a row
 /// before and after, as Dymola does. Returns the recorder holding them; `x0` is moved onto
-/// the modes' constraints. The recorder keeps the channels of `selection` (all when `None`).
+/// the modes' constraints. The recorder keeps the channels of `selection` (all when `None`),
+/// with room for `rows` rows.
 pub(crate) fn start(
     system: &RefCell<Dynamics>,
     t0: f64,
     x0: &mut [f64],
     options: &SimulationOptions,
     selection: Option<Vec<usize>>,
+    rows: usize,
 ) -> Result<Recorder, SimulationError> {
-    let mut recorder = Recorder::new(&system.borrow(), selection);
+    let mut recorder = Recorder::new(&system.borrow(), selection, rows);
     recorder.sample(system, t0, x0);
     system.borrow().check_channel_contract(t0, x0)?;
     let changed = system.borrow_mut().update_modes(t0, x0);
@@ -770,6 +774,10 @@ where
         .copy_from(&Eqn::V::from_slice(&dy, state.dy.context().clone()));
 }
 
+/// The most values a recorder reserves at the start (128 MiB); a longer run's columns grow
+/// as they fill.
+const RESERVED_VALUES: usize = 1 << 24;
+
 /// Samples channels into a [`Run`] and keeps the event log.
 #[derive(Debug, Clone)]
 pub(crate) struct Recorder {
@@ -787,8 +795,9 @@ pub(crate) struct Recorder {
 
 impl Recorder {
     /// A recorder of the channels of `selection` (indices into [`Model::channels`]; all
-    /// when `None`).
-    pub(crate) fn new(system: &Dynamics, selection: Option<Vec<usize>>) -> Self {
+    /// when `None`), its columns reserved for `rows` rows (the output grid's; at most
+    /// [`RESERVED_VALUES`] values in all), so that they do not grow by copying.
+    pub(crate) fn new(system: &Dynamics, selection: Option<Vec<usize>>, rows: usize) -> Self {
         let all = system.model.channels();
         let counts: Vec<usize> = system
             .model
@@ -812,7 +821,10 @@ impl Recorder {
             Some(s) => s.iter().map(|&i| all[i].clone()).collect(),
             None => all,
         };
-        let columns = vec![vec![]; channels.len()];
+        let rows = rows.min(RESERVED_VALUES / channels.len().max(1));
+        let columns = (0..channels.len())
+            .map(|_| Vec::with_capacity(rows))
+            .collect();
         let element_count = system.model.elements.len();
         Self {
             run: Run {
