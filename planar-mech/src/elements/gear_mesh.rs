@@ -2,7 +2,7 @@
 
 use gear_core::{
     require_positive, Dotted, FlankMode, ForcingError, FrictionLaw, FrictionMode, GearContact,
-    MeshEvaluation, MeshModes, StiffnessLaw, LOAD_DECISION, LOAD_DIRECTION_UNDECIDED,
+    GearError, MeshEvaluation, MeshModes, StiffnessLaw, LOAD_DECISION, LOAD_DIRECTION_UNDECIDED,
 };
 
 use super::stick_slip::{SlipState, StickSlip};
@@ -159,8 +159,9 @@ where
     }
 
     /// Evaluates the contact at this instant (friction from the stick-slip state; while stuck
-    /// the friction moment is `ctx.lock_moment`).
-    pub fn evaluate(&self, ctx: &ElementContext) -> Result<MeshEvaluation, ElementError> {
+    /// the friction moment is `ctx.lock_moment`). The contact's own error type: the result
+    /// (520 bytes) is then handed on without a copy into another `Result`.
+    pub fn evaluate(&self, ctx: &ElementContext) -> Result<MeshEvaluation, GearError> {
         let (a, b) = (ctx.frame(self.anchors[0]), ctx.frame(self.anchors[1]));
         let friction = match (self.delegated, self.friction.map(|f| f.state)) {
             (Some(Delegated::Forward), _) | (None, Some(SlipState::Forward)) => {
@@ -180,7 +181,7 @@ where
             friction,
             load_sign: self.load_sign.unwrap_or(1.0),
         };
-        Ok(self.contact.evaluate(&a, &b, modes)?)
+        self.contact.evaluate(&a, &b, modes)
     }
 
     /// Takes an undecided load direction from the load of `e` once |F| ≥ `LOAD_DECISION` (the
@@ -214,7 +215,7 @@ where
         )
     }
 
-    fn gear_error(&self, e: gear_core::GearError) -> ModelError {
+    fn gear_error(&self, e: GearError) -> ModelError {
         ModelError::Gear {
             element: self.name.clone(),
             source: e,
