@@ -450,14 +450,15 @@ impl Tree {
         let j = &kin.jacobian;
         for (i, b) in self.bodies.iter().enumerate() {
             let r = 3 * i;
-            for &k in &b.dofs {
-                for &l in &b.dofs {
-                    add(
-                        k,
-                        l,
-                        b.mass * (j[(r, k)] * j[(r, l)] + j[(r + 1, k)] * j[(r + 1, l)])
-                            + b.inertia * j[(r + 2, k)] * j[(r + 2, l)],
-                    );
+            for (n, &k) in b.dofs.iter().enumerate() {
+                // M is symmetric: each product once, added to both halves (the same bits).
+                for &l in &b.dofs[n..] {
+                    let m = b.mass * (j[(r, k)] * j[(r, l)] + j[(r + 1, k)] * j[(r + 1, l)])
+                        + b.inertia * j[(r + 2, k)] * j[(r + 2, l)];
+                    add(k, l, m);
+                    if l != k {
+                        add(l, k, m);
+                    }
                 }
             }
         }
