@@ -116,13 +116,17 @@ impl GearSet {
         self.friction.map(|f| f.state)
     }
 
+    /// The set's build error for `reason`.
+    fn invalid(&self, reason: String) -> ModelError {
+        ModelError::InvalidElement {
+            element: self.name.clone(),
+            reason,
+        }
+    }
+
     /// Every wheel's rate in the carrier frame in rigid rolling, the first mesh's wheel A
     /// turning at 1.
     fn rolling_rates(&self) -> Result<HashMap<Anchor, f64>, ModelError> {
-        let invalid = |reason: String| ModelError::InvalidElement {
-            element: self.name.clone(),
-            reason,
-        };
         let mut rate: HashMap<Anchor, f64> = HashMap::new();
         rate.insert(self.meshes[0].anchors()[0], 1.0);
         let mut open: Vec<usize> = (0..self.meshes.len()).collect();
@@ -147,7 +151,7 @@ impl GearSet {
                 }
             });
             if open.len() == before {
-                return Err(invalid(format!(
+                return Err(self.invalid(format!(
                     "mesh `{}` shares no wheel with the rest of the set",
                     self.meshes[open[0]].name()
                 )));
@@ -156,36 +160,33 @@ impl GearSet {
         Ok(rate)
     }
 
-    /// The set's lock coordinate from the rigid rolling rates: the chosen wheels' (which must
-    /// be wheels of the set and turn at different rates) or the first mesh's.
+    /// The set's lock coordinate from the rigid rolling rates and the first mesh's relative
+    /// rate `first` among them: the chosen wheels' (which must be wheels of the set and turn
+    /// at different rates) or the first mesh's.
     fn lock_coordinate(
         &self,
         bodies: &BodyTable,
         rate: &HashMap<Anchor, f64>,
+        first: f64,
     ) -> Result<LockCoordinate, ModelError> {
-        let [a, b] = self.meshes[0].anchors();
-        let first = rate[&a] - rate[&b];
         let Some([p, q]) = &self.lock_between else {
+            let [a, b] = self.meshes[0].anchors();
             return Ok(LockCoordinate {
                 wheels: (a, b),
                 scale: 1.0,
             });
         };
-        let invalid = |reason: String| ModelError::InvalidElement {
-            element: self.name.clone(),
-            reason,
-        };
         let wheel = |name: &str| {
             let anchor = bodies.resolve(&self.name, name)?;
             rate.get(&anchor).map(|&r| (anchor, r)).ok_or_else(|| {
-                invalid(format!(
+                self.invalid(format!(
                     "lock_between: `{name}` is not a wheel of the set's meshes"
                 ))
             })
         };
         let ((pa, rp), (qa, rq)) = (wheel(p)?, wheel(q)?);
         if (rp - rq).abs() <= 1e-9 * first.abs() {
-            return Err(invalid(format!(
+            return Err(self.invalid(format!(
                 "lock_between: `{p}` and `{q}` turn together in rigid rolling (relative rate \
                  {} of the first mesh's)",
                 (rp - rq) / first
@@ -261,7 +262,7 @@ impl ForceElement for GearSet {
         };
         let first = relative(&self.meshes[0]);
         self.ratios = self.meshes.iter().map(|m| relative(m) / first).collect();
-        self.coordinate = self.lock_coordinate(bodies, &rate)?;
+        self.coordinate = self.lock_coordinate(bodies, &rate, first)?;
         Ok(())
     }
 
