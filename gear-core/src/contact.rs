@@ -114,6 +114,13 @@ pub struct MeshEvaluation {
 }
 
 impl MeshEvaluation {
+    /// The friction moment M = F_f · l_f (N·m): the friction force times the mesh's friction
+    /// lever, acting −M on wheel A and +M on wheel B (positive M resists forward motion);
+    /// in the stuck state the moment [`FrictionMode::Stuck`] was given.
+    pub fn friction_moment(&self) -> f64 {
+        self.friction_force * self.kinematics.geometry.friction_lever
+    }
+
     /// Unit direction of the line of action of the loaded flank (direction of the force on B).
     pub fn line_of_action(&self) -> Vector2<f64> {
         let f = self.wheel_b.force;

@@ -283,3 +283,61 @@ fn unconnected_meshes_are_an_error() {
         if element == "set" && reason.contains("`cd`"))
     );
 }
+
+/// The planetary set driven past its break-away and let go (the sun torque rises at 1 N·m/s
+/// to 0.35 N·m, then falls at 1 N·m/s): it slides, slows down and sticks again. Across that
+/// stick the planet–ring mesh, held by the sun–planet mesh's lock, keeps the friction moment
+/// it slid with (docs/decisions.md §36): the same in the rows just before and after the
+/// event, not zero; the set's friction moment referred to the first mesh then lies within
+/// its limits, and the set holds.
+#[test]
+fn a_held_mesh_keeps_its_friction_moment_across_the_stick() {
+    let mut model = planetary(None);
+    model.element(AppliedTorque::new(
+        "let_go",
+        "sun",
+        Signal::Ramp {
+            height: -2.0,
+            duration: 1.0,
+            offset: 0.0,
+            start_time: 0.35,
+        },
+    ));
+    let run = run(model.build().unwrap(), 0.8);
+    let t_slide = break_away(&run, "set").unwrap();
+    let stick = run
+        .events
+        .iter()
+        .find(|e| e.element == "set" && e.mode == "stuck" && e.time > t_slide + 0.05)
+        .unwrap_or_else(|| panic!("the set does not stick again: {:?}", run.events));
+    let rows: Vec<usize> = (0..run.time.len())
+        .filter(|&i| run.time[i] == stick.time)
+        .collect();
+    assert!(
+        rows.len() >= 2,
+        "rows at the stick {}: {rows:?}",
+        stick.time
+    );
+    let (before, after) = (rows[0], rows[rows.len() - 1]);
+    let friction = run.channel("pr.friction").unwrap();
+    let force = run.channel("pr.force").unwrap();
+    println!(
+        "stick at {} s: pr friction {} N before, {} N after (normal force {} N)",
+        stick.time, friction[before], friction[after], force[before]
+    );
+    assert!(friction[before].abs() > 1.0, "{}", friction[before]);
+    assert!(
+        (friction[after] - friction[before]).abs() <= 1e-9 * friction[before].abs(),
+        "{} N before, {} N after",
+        friction[before],
+        friction[after]
+    );
+    // It holds: the sun torque (≤ 0.23 N·m from here) stays below the break-away 1.5 τ₀.
+    let later: Vec<_> = run
+        .events
+        .iter()
+        .filter(|e| e.element == "set" && e.time > stick.time)
+        .collect();
+    assert!(later.is_empty(), "switches after the stick: {later:?}");
+    assert_eq!(run.last("set.mode").unwrap(), 0.0);
+}

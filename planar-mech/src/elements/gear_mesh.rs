@@ -73,7 +73,7 @@ where
 }
 
 /// The friction state a [`GearSet`](super::GearSet) imposes on one of its meshes.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) enum Delegated {
     /// The set slides; this mesh slides forwards (ω_A − ω_B > 0).
     Forward,
@@ -81,8 +81,10 @@ pub(crate) enum Delegated {
     Backward,
     /// The set is stuck and this mesh carries the set's lock moment.
     Locked,
-    /// The set is stuck and held by another mesh's lock: no friction moment here.
-    Held,
+    /// The set is stuck and held by another mesh's lock: this mesh keeps the friction moment
+    /// (N·m, positive resisting forward motion) it had when the set stuck, while its flanks
+    /// touch (docs/decisions.md §36).
+    Held(f64),
 }
 
 impl<F, S, E> GearMesh<F, S, E>
@@ -153,6 +155,17 @@ where
         self.load_sign.is_some()
     }
 
+    /// The friction moment (N·m, positive resisting forward motion) this mesh keeps while its
+    /// set is stuck and held by another mesh's lock: the one it had when the set stuck, zero
+    /// with its flanks apart (they carry no friction); zero when it is not held.
+    pub(crate) fn held_moment(&self) -> f64 {
+        match self.delegated {
+            Some(Delegated::Held(_)) if self.flank == FlankMode::Separated && self.clearance => 0.0,
+            Some(Delegated::Held(moment)) => moment,
+            _ => 0.0,
+        }
+    }
+
     /// The bodies of wheels A and B (after `bind`).
     pub(crate) fn anchors(&self) -> [Anchor; 2] {
         self.anchors
@@ -173,7 +186,7 @@ where
             (Some(Delegated::Locked), _) | (None, Some(SlipState::Stuck)) => {
                 FrictionMode::Stuck(ctx.lock_moment)
             }
-            (Some(Delegated::Held), _) => FrictionMode::Stuck(0.0),
+            (Some(Delegated::Held(_)), _) => FrictionMode::Stuck(self.held_moment()),
             (None, None) => FrictionMode::EventFree,
         };
         let modes = MeshModes {

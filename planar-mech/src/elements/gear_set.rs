@@ -24,9 +24,12 @@ use crate::GearMesh;
 ///   [`GearSet::with_lock_between`], the relative rate of two chosen wheels of the set
 ///   scaled to it by rigid rolling, w = s (ω_P − ω_Q);
 /// - stuck, those two wheels are locked (the lock moment m is solved with the accelerations;
-///   the stiff teeth hold the rest of the set; M = m / s in the first mesh's coordinate) and
-///   the set holds while −L_b ≤ M ≤ L_f, the limits of all meshes referred to the first by
-///   virtual work: L_f = Σ_i |r_i| L_i(sign(r_i)), L_b likewise;
+///   the stiff teeth hold the rest of the set; M = m / s in the first mesh's coordinate),
+///   every other mesh keeps the friction moment M_i it slid with as the set stuck (zero
+///   while its flanks are apart: the stuck set's friction, statically indeterminate among
+///   its meshes, stays continuous across the stick, docs/decisions.md §36), and the set
+///   holds while −L_b ≤ M + Σ_i r_i M_i ≤ L_f, the limits of all meshes referred to the
+///   first by virtual work: L_f = Σ_i |r_i| L_i(sign(r_i)), L_b likewise;
 /// - sliding, each mesh applies its law's sliding friction in its direction sign(r_i)·d.
 ///
 /// The wheels the lock does not hold move by their elastic deflection while the set is stuck
@@ -38,13 +41,10 @@ use crate::GearMesh;
 /// friction then briefly feeds power in). Held between two chosen wheels, the set slides
 /// until the zero crossing of their w, which carries no creep: the lock holds it at zero.
 ///
-/// Which two wheels hold the set is a modelling choice, and it matters where the set's
-/// driving moment sits near its limit: every stick steps the friction moment from its
-/// sliding value to the holding one, the teeth the lock does not pin ring, and their
-/// vibration in the lock moment can break the set away again within microseconds. On the
-/// TVD rig the first mesh's lock re-sticks in such bursts at the zero crossings of the
-/// differential speed and the suns' lock does not; in the car's stick-slip study it is the
-/// other way round (docs/decisions.md §35).
+/// Which two wheels hold the set is a modelling choice; it matters where the set's driving
+/// moment sits near its limit, since the lock's own moment still steps at a stick (by the
+/// inertia of the motion it stops) and the teeth it does not pin carry that step
+/// (docs/decisions.md §35).
 ///
 /// Flank (backlash) and load-direction modes stay per mesh. Requires the meshes to form one
 /// connected set whose centre lines turn together (one carrier); channels and events are the
@@ -212,13 +212,14 @@ impl GearSet {
         self.coordinate.scale * ctx.relative_rotation(p, q).1
     }
 
-    /// Hands each mesh its friction state from the set's.
-    fn delegate(&mut self) {
+    /// Hands each mesh its friction state from the set's; a mesh held while the set is stuck
+    /// keeps its entry of `moments` (N·m; zero where `moments` is short).
+    fn delegate(&mut self, moments: &[f64]) {
         let Some(f) = self.friction else { return };
         for (i, (m, r)) in self.meshes.iter_mut().zip(&self.ratios).enumerate() {
             m.delegate(match f.state {
                 SlipState::Stuck if i == 0 => Delegated::Locked,
-                SlipState::Stuck => Delegated::Held,
+                SlipState::Stuck => Delegated::Held(moments.get(i).copied().unwrap_or(0.0)),
                 SlipState::Forward if *r > 0.0 => Delegated::Forward,
                 SlipState::Backward if *r < 0.0 => Delegated::Forward,
                 _ => Delegated::Backward,
@@ -226,18 +227,20 @@ impl GearSet {
         }
     }
 
-    /// The set's speed w (rad/s), its lock moment and its static limits (N·m) forward and
-    /// backward, all in the first mesh's ω_A − ω_B.
+    /// The set's speed w (rad/s), its friction moment while stuck (the lock's and the held
+    /// meshes', Σ r_i M_i by virtual work) and its static limits (N·m) forward and backward,
+    /// all in the first mesh's ω_A − ω_B.
     fn friction_terms(&self, ctx: &ElementContext) -> Result<(f64, f64, f64, f64), ElementError> {
         let ctx = &self.mesh_context(ctx);
-        let (mut forward, mut backward) = (0.0, 0.0);
+        let (mut forward, mut backward, mut held) = (0.0, 0.0, 0.0);
         for (m, r) in self.meshes.iter().zip(&self.ratios) {
             let (_, f_i, b_i) = m.friction_terms(&m.evaluate(ctx)?, ctx);
             let (ahead, behind) = if *r >= 0.0 { (f_i, b_i) } else { (b_i, f_i) };
             forward += r.abs() * ahead;
             backward += r.abs() * behind;
+            held += r * m.held_moment();
         }
-        Ok((self.speed(ctx), ctx.lock_moment, forward, backward))
+        Ok((self.speed(ctx), ctx.lock_moment + held, forward, backward))
     }
 }
 
@@ -273,7 +276,7 @@ impl ForceElement for GearSet {
     ) -> Result<(), ModelError> {
         for m in &mut self.meshes {
             // A placeholder until the set's state is known: keeps the mesh off its own machine.
-            m.delegate(Delegated::Held);
+            m.delegate(Delegated::Held(0.0));
             m.prepare(reference, initial)?;
         }
         self.friction = self.meshes.iter().any(GearMesh::has_stiction).then(|| {
@@ -292,7 +295,7 @@ impl ForceElement for GearSet {
                 m.undelegate();
             }
         }
-        self.delegate();
+        self.delegate(&[]);
         Ok(())
     }
 
@@ -357,7 +360,14 @@ impl ForceElement for GearSet {
                 .and_then(|f| f.update(w, moment, forward, backward))
             {
                 changed = Some(name);
-                self.delegate();
+                // The meshes' friction moments in the state left (sliding, as the set sticks):
+                // the held ones keep theirs.
+                let moments: Vec<f64> = self
+                    .meshes
+                    .iter()
+                    .map(|m| m.evaluate(mesh_ctx).map_or(0.0, |e| e.friction_moment()))
+                    .collect();
+                self.delegate(&moments);
             }
         }
         changed
