@@ -401,7 +401,7 @@ where
         let (e, distance) = (kin.centre_line, g.centre_distance);
         let normal = Vector2::new(-e.y, e.x);
         let k = self.pair.kind.sign();
-        let (sin_w, cos_w) = g.pressure_angle.sin_cos();
+        let (sin_w, cos_w) = (g.sin_pressure_angle, g.cos_pressure_angle);
         // F_B = F (k cos α_w + (∂Δ₀/∂φ_A + ∂Δ₀/∂φ_B)/a) e⊥ + |F| k sin α_w e (docs/conventions.md).
         let d_sum = forcing.d_angle_a + forcing.d_angle_b;
         let force_b = normal * (normal_force * (k * cos_w + d_sum / distance))

@@ -130,7 +130,7 @@ impl MeshKinematics {
             rate_b,
             pitch_line_speed,
             sliding_speed: (a.angular_velocity - b.angular_velocity) * geometry.friction_lever,
-            sum_velocity: 2.0 * pitch_line_speed.abs() * geometry.pressure_angle.sin(),
+            sum_velocity: 2.0 * pitch_line_speed.abs() * geometry.sin_pressure_angle,
             geometry,
         })
     }

@@ -217,9 +217,12 @@ impl PairGeometry {
         let reduced_radius = u / (1.0 + k * u).powi(2) * a * sin_w;
         let clearance =
             k * self.base_radius_sum * ((tan_w - alpha_w) - involute(self.nominal_pressure_angle));
+        let (sin_pressure_angle, cos_pressure_angle) = alpha_w.sin_cos();
         Ok(MeshGeometry {
             centre_distance: a,
             pressure_angle: alpha_w,
+            sin_pressure_angle,
+            cos_pressure_angle,
             transverse_contact_ratio: eps_alpha,
             contact_ratio_a: eps_a,
             contact_ratio_b: eps_b,
@@ -240,6 +243,10 @@ pub struct MeshGeometry {
     pub centre_distance: f64,
     /// Working pressure angle α_w = acos((r_bB ± r_bA)/a), rad.
     pub pressure_angle: f64,
+    /// sin α_w, computed once with the geometry (every contact evaluation needs it).
+    pub sin_pressure_angle: f64,
+    /// cos α_w, computed once with the geometry.
+    pub cos_pressure_angle: f64,
     /// Transverse contact ratio ε_α = ε_A + ε_B.
     pub transverse_contact_ratio: f64,
     /// Share ε_A of the contact ratio on wheel A's addendum.

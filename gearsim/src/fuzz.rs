@@ -145,7 +145,7 @@ pub fn law_evaluation(data: &[u8]) -> Result<(), String> {
                 pitch_line_speed,
                 sliding_speed,
                 direction,
-                sum_velocity: 2.0 * pitch_line_speed.abs() * geometry.pressure_angle.sin(),
+                sum_velocity: 2.0 * pitch_line_speed.abs() * geometry.sin_pressure_angle,
                 speed_a,
                 speed_b,
                 pair: constants,
