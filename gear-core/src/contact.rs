@@ -8,9 +8,9 @@ use nalgebra::Vector2;
 
 use crate::backlash::{self, FlankMode};
 use crate::error::GearError;
-use crate::kinematics::{MeshKinematics, WheelState};
+use crate::kinematics::{AssembledPlacement, MeshKinematics, WheelState};
 use crate::laws::{Compression, ForcingError, FrictionLaw, MeshState, StiffnessLaw};
-use crate::pair::{MeshGeometry, PairGeometry};
+use crate::pair::PairGeometry;
 use crate::parameter::require_non_negative;
 
 /// Force and torque on one wheel centre, world frame.
@@ -148,9 +148,10 @@ where
     forcing: Box<E>,
     assembly_offset: f64,
     clearance: bool,
-    /// The working geometry at the assembled centre distance: reused by every evaluation at
-    /// exactly that distance (wheels on fixed axes), computed afresh at any other.
-    assembled_geometry: Option<MeshGeometry>,
+    /// The assembled placement (centre line and working geometry): reused by every evaluation
+    /// at exactly that centre vector or distance (wheels on fixed axes, planets on a carrier),
+    /// computed afresh at any other.
+    assembled_placement: Option<AssembledPlacement>,
 }
 
 /// Cloneable for boxed trait objects and concrete laws alike (the laws are `DynClone`).
@@ -172,7 +173,7 @@ where
             forcing: self.forcing.clone(),
             assembly_offset: self.assembly_offset,
             clearance: self.clearance,
-            assembled_geometry: self.assembled_geometry,
+            assembled_placement: self.assembled_placement,
         }
     }
 }
@@ -193,7 +194,7 @@ where
             forcing,
             assembly_offset: 0.0,
             clearance: false,
-            assembled_geometry: None,
+            assembled_placement: None,
         }
     }
 
@@ -214,7 +215,8 @@ where
     /// Declares the configuration in which the mesh is assembled without deformation. A mesh
     /// assembled at a centre distance other than the nominal one has clearance (flank modes).
     pub fn assemble_at(&mut self, a: &WheelState, b: &WheelState) -> Result<(), GearError> {
-        let d = (b.position - a.position).norm();
+        let centre = b.position - a.position;
+        let d = centre.norm();
         let g = self.pair.at_centre_distance(d)?;
         let misfit = |reason: String| GearError::Misfit {
             distance: d,
@@ -236,7 +238,7 @@ where
         }
         self.assembly_offset = MeshKinematics::raw_transmission(&self.pair, a, b);
         self.clearance = self.backlash > 0.0 || g.geometric_clearance > 1e-9 * self.pair.base_pitch;
-        self.assembled_geometry = Some(g);
+        self.assembled_placement = Some(AssembledPlacement::new(centre, g));
         Ok(())
     }
 
@@ -294,7 +296,7 @@ where
             a,
             b,
             self.assembly_offset,
-            self.assembled_geometry.as_ref(),
+            self.assembled_placement.as_ref(),
         )?;
         let f = self
             .forcing
@@ -330,7 +332,7 @@ where
             a,
             b,
             self.assembly_offset,
-            self.assembled_geometry.as_ref(),
+            self.assembled_placement.as_ref(),
         )?;
         let g = kin.geometry;
         let forcing = self

@@ -65,6 +65,40 @@ pub struct MeshKinematics {
     pub geometry: MeshGeometry,
 }
 
+/// Where a mesh was assembled: its centre vector B − A, centre line, centre-line angle and
+/// working geometry there, which [`MeshKinematics::with_known_geometry`] reuses while the
+/// wheels keep that placement.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AssembledPlacement {
+    /// Centre vector B − A, m.
+    pub centre: Vector2<f64>,
+    /// Unit vector e = (B − A)/|B − A|.
+    pub centre_line: Vector2<f64>,
+    /// Centre-line angle θ = atan2(e_y, e_x), rad.
+    pub centre_line_angle: f64,
+    /// Working geometry at the centre distance |B − A|.
+    pub geometry: MeshGeometry,
+}
+
+impl AssembledPlacement {
+    /// The placement of centre vector `centre` (m), whose working geometry is `geometry`.
+    pub fn new(centre: Vector2<f64>, geometry: MeshGeometry) -> Self {
+        let centre_line = centre / geometry.centre_distance;
+        Self {
+            centre,
+            centre_line,
+            centre_line_angle: centre_line.y.atan2(centre_line.x),
+            geometry,
+        }
+    }
+
+    /// Whether `centre` is exactly (to the bit) this placement's centre vector.
+    fn is_at(&self, centre: &Vector2<f64>) -> bool {
+        self.centre.x.to_bits() == centre.x.to_bits()
+            && self.centre.y.to_bits() == centre.y.to_bits()
+    }
+}
+
 impl MeshKinematics {
     /// Raw transmission coordinate r_bA(φ_A − θ) ± r_bB(φ_B − θ), m, before the assembly offset
     /// and the reduction to one base pitch. Used to capture the assembled configuration.
@@ -85,26 +119,40 @@ impl MeshKinematics {
         Self::with_known_geometry(pair, a, b, assembly_offset, None)
     }
 
-    /// [`MeshKinematics::new`], taking the working geometry from `known` where the centre
-    /// distance is exactly `known`'s (the same bits: the geometry is a function of the
-    /// distance alone, so the result is the same) instead of computing it again.
+    /// [`MeshKinematics::new`], taking from `known` what the mesh had where it was assembled:
+    /// the working geometry where the centre distance is exactly `known`'s (the same bits: the
+    /// geometry is a function of the distance alone), and the centre line and its angle where
+    /// the centre vector B − A is exactly `known`'s (wheels on fixed axes) — the same results
+    /// as computing them again.
     pub fn with_known_geometry(
         pair: &PairGeometry,
         a: &WheelState,
         b: &WheelState,
         assembly_offset: f64,
-        known: Option<&MeshGeometry>,
+        known: Option<&AssembledPlacement>,
     ) -> Result<Self, GearError> {
         let d = b.position - a.position;
-        let distance = d.norm();
-        let geometry = match known {
-            Some(g) if g.centre_distance.to_bits() == distance.to_bits() => *g,
-            _ => pair.at_centre_distance(distance)?,
+        let (distance, e, theta, geometry) = match known {
+            Some(k) if k.is_at(&d) => (
+                k.geometry.centre_distance,
+                k.centre_line,
+                k.centre_line_angle,
+                k.geometry,
+            ),
+            _ => {
+                let distance = d.norm();
+                let geometry = match known {
+                    Some(k) if k.geometry.centre_distance.to_bits() == distance.to_bits() => {
+                        k.geometry
+                    }
+                    _ => pair.at_centre_distance(distance)?,
+                };
+                let e = d / distance;
+                (distance, e, e.y.atan2(e.x), geometry)
+            }
         };
-        let e = d / distance;
         let normal = Vector2::new(-e.y, e.x);
         let dv = b.velocity - a.velocity;
-        let theta = e.y.atan2(e.x);
         let theta_rate = normal.dot(&dv) / distance;
         let k = pair.kind.sign();
         let (r_a, r_b) = (pair.wheel_a.base_radius, pair.wheel_b.base_radius);
@@ -179,21 +227,30 @@ mod tests {
         }
     }
 
-    /// A known geometry is taken only at exactly its centre distance, and then gives what
-    /// computing it gives; at another distance the geometry is computed for that distance.
+    /// A known placement's centre line is taken only at exactly its centre vector and its
+    /// geometry only at exactly its centre distance, and then give what computing them gives;
+    /// elsewhere both are computed.
     #[test]
-    fn a_known_geometry_serves_its_own_centre_distance_only() {
+    fn a_known_placement_serves_its_own_centre_vector_and_distance_only() {
         let p = pair();
         let a = p.nominal_centre_distance;
-        let known = p.at_centre_distance(a).unwrap();
-        let (wa, wb) = (state(0.0, 0.0, 0.1), state(a, 0.0, -0.05));
+        let (wa, wb) = (state(0.0, 0.0, 0.1), state(a * 0.6, a * 0.8, -0.05));
+        let known = AssembledPlacement::new(
+            wb.position - wa.position,
+            p.at_centre_distance((wb.position - wa.position).norm())
+                .unwrap(),
+        );
         let computed = MeshKinematics::new(&p, &wa, &wb, 0.0).unwrap();
         let reused = MeshKinematics::with_known_geometry(&p, &wa, &wb, 0.0, Some(&known)).unwrap();
         assert_eq!(computed, reused);
+        // The same distance in another direction (a planet moved on by its carrier).
+        let turned = state(a * 0.8, a * 0.6, -0.05);
+        let k = MeshKinematics::with_known_geometry(&p, &wa, &turned, 0.0, Some(&known)).unwrap();
+        assert_eq!(k, MeshKinematics::new(&p, &wa, &turned, 0.0).unwrap());
         let opened = state(a + 1e-4, 0.0, -0.05);
         let k = MeshKinematics::with_known_geometry(&p, &wa, &opened, 0.0, Some(&known)).unwrap();
         assert_eq!(k.geometry, p.at_centre_distance(a + 1e-4).unwrap());
-        assert!(k.geometry.pressure_angle > known.pressure_angle);
+        assert!(k.geometry.pressure_angle > known.geometry.pressure_angle);
     }
 
     #[test]

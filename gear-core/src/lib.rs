@@ -48,7 +48,7 @@ pub use contact::{
     LOAD_DECISION, LOAD_DIRECTION_UNDECIDED, UNDECIDED_LOAD_SCALE,
 };
 pub use error::GearError;
-pub use kinematics::{MeshKinematics, WheelState};
+pub use kinematics::{AssembledPlacement, MeshKinematics, WheelState};
 pub use laws::{
     Compression, ForcingError, ForcingValue, FrictionLaw, MeshState, StiffnessLaw, StiffnessParts,
 };
