@@ -291,7 +291,7 @@ where
         a: &WheelState,
         b: &WheelState,
     ) -> Result<(MeshKinematics, f64), GearError> {
-        let kin = MeshKinematics::with_known_geometry(
+        let kin = MeshKinematics::with_known_placement(
             &self.pair,
             a,
             b,
@@ -327,7 +327,7 @@ where
         modes: MeshModes,
     ) -> Result<MeshEvaluation, GearError> {
         let (mode, friction) = (modes.flank, modes.friction);
-        let mut kin = MeshKinematics::with_known_geometry(
+        let mut kin = MeshKinematics::with_known_placement(
             &self.pair,
             a,
             b,

@@ -66,7 +66,7 @@ pub struct MeshKinematics {
 }
 
 /// Where a mesh was assembled: its centre vector B − A, centre line, centre-line angle and
-/// working geometry there, which [`MeshKinematics::with_known_geometry`] reuses while the
+/// working geometry there, which [`MeshKinematics::with_known_placement`] reuses while the
 /// wheels keep that placement.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct AssembledPlacement {
@@ -116,7 +116,7 @@ impl MeshKinematics {
         b: &WheelState,
         assembly_offset: f64,
     ) -> Result<Self, GearError> {
-        Self::with_known_geometry(pair, a, b, assembly_offset, None)
+        Self::with_known_placement(pair, a, b, assembly_offset, None)
     }
 
     /// [`MeshKinematics::new`], taking from `known` what the mesh had where it was assembled:
@@ -124,7 +124,7 @@ impl MeshKinematics {
     /// geometry is a function of the distance alone), and the centre line and its angle where
     /// the centre vector B − A is exactly `known`'s (wheels on fixed axes) — the same results
     /// as computing them again.
-    pub fn with_known_geometry(
+    pub fn with_known_placement(
         pair: &PairGeometry,
         a: &WheelState,
         b: &WheelState,
@@ -241,14 +241,14 @@ mod tests {
                 .unwrap(),
         );
         let computed = MeshKinematics::new(&p, &wa, &wb, 0.0).unwrap();
-        let reused = MeshKinematics::with_known_geometry(&p, &wa, &wb, 0.0, Some(&known)).unwrap();
+        let reused = MeshKinematics::with_known_placement(&p, &wa, &wb, 0.0, Some(&known)).unwrap();
         assert_eq!(computed, reused);
         // The same distance in another direction (a planet moved on by its carrier).
         let turned = state(a * 0.8, a * 0.6, -0.05);
-        let k = MeshKinematics::with_known_geometry(&p, &wa, &turned, 0.0, Some(&known)).unwrap();
+        let k = MeshKinematics::with_known_placement(&p, &wa, &turned, 0.0, Some(&known)).unwrap();
         assert_eq!(k, MeshKinematics::new(&p, &wa, &turned, 0.0).unwrap());
         let opened = state(a + 1e-4, 0.0, -0.05);
-        let k = MeshKinematics::with_known_geometry(&p, &wa, &opened, 0.0, Some(&known)).unwrap();
+        let k = MeshKinematics::with_known_placement(&p, &wa, &opened, 0.0, Some(&known)).unwrap();
         assert_eq!(k.geometry, p.at_centre_distance(a + 1e-4).unwrap());
         assert!(k.geometry.pressure_angle > known.geometry.pressure_angle);
     }
