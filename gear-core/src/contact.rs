@@ -9,7 +9,7 @@ use nalgebra::Vector2;
 use crate::backlash::{self, FlankMode};
 use crate::error::GearError;
 use crate::kinematics::{AssembledPlacement, MeshKinematics, WheelState};
-use crate::laws::{Compression, ForcingError, FrictionLaw, MeshState, StiffnessLaw};
+use crate::laws::{Compression, ForcingError, ForcingValue, FrictionLaw, MeshState, StiffnessLaw};
 use crate::pair::PairGeometry;
 use crate::parameter::require_non_negative;
 
@@ -319,14 +319,29 @@ where
         self.static_force(eval, 1.0).is_some()
     }
 
-    /// Forces, torques and mesh quantities at one instant, in the discrete state `modes`.
-    pub fn evaluate(
+    /// The load the friction sees, s·F (N), at one instant in the discrete state `modes`: the
+    /// `friction_load` of [`GearContact::evaluate`]'s mesh state, to the bit, without the
+    /// friction law and the wrenches (a load-direction guard needs no more).
+    pub fn friction_load(
         &self,
         a: &WheelState,
         b: &WheelState,
         modes: MeshModes,
-    ) -> Result<MeshEvaluation, GearError> {
-        let (mode, friction) = (modes.flank, modes.friction);
+    ) -> Result<f64, GearError> {
+        let loaded = self.loaded_flank(a, b, modes.flank)?;
+        Ok(load_sign(modes, loaded.normal_force) * loaded.normal_force)
+    }
+
+    /// The kinematics with the forcing error applied, and the normal force of the flank
+    /// `flank`: the part of [`GearContact::evaluate`] that the friction does not change.
+    /// Inlined: returned by value, its 400 bytes would be copied on every evaluation.
+    #[inline(always)]
+    fn loaded_flank(
+        &self,
+        a: &WheelState,
+        b: &WheelState,
+        flank: FlankMode,
+    ) -> Result<LoadedFlank, GearError> {
         let mut kin = MeshKinematics::with_known_placement(
             &self.pair,
             a,
@@ -353,24 +368,40 @@ where
         // (F, dissipated power (F_n − F_elastic) dδ/dt of the damping).
         let (normal_force, damping_power) = if self.clearance {
             let clearance_rate = g.clearance_slope * kin.centre_distance_rate;
-            backlash::dead_zone_force(mode, xi, xi_rate, clearance, clearance_rate, |d, r| {
+            backlash::dead_zone_force(flank, xi, xi_rate, clearance, clearance_rate, |d, r| {
                 self.stiffness.force(&compression(d, r))
             })
         } else {
             backlash::bilateral_force(xi, xi_rate, |d, r| self.stiffness.force(&compression(d, r)))
         };
+        Ok(LoadedFlank {
+            kinematics: kin,
+            forcing,
+            clearance,
+            normal_force,
+            damping_power,
+        })
+    }
+
+    /// Forces, torques and mesh quantities at one instant, in the discrete state `modes`.
+    pub fn evaluate(
+        &self,
+        a: &WheelState,
+        b: &WheelState,
+        modes: MeshModes,
+    ) -> Result<MeshEvaluation, GearError> {
+        let friction = modes.friction;
+        let LoadedFlank {
+            kinematics: kin,
+            forcing,
+            clearance,
+            normal_force,
+            damping_power,
+        } = self.loaded_flank(a, b, modes.flank)?;
+        let g = kin.geometry;
         let r_a = self.pair.wheel_a.base_radius + forcing.d_angle_a;
         let r_b = self.pair.kind.sign() * self.pair.wheel_b.base_radius + forcing.d_angle_b;
-        // Event-free friction sees the load |F|, smoothed within ±F_s of a reversal
-        // (s = tanh(F/F_s), so s·F has no kink); the state machine's modes see the load
-        // direction s of `modes` (s·F, linear through a reversal).
-        let load_sign = match friction {
-            FrictionMode::EventFree => (normal_force / EVENT_FREE_LOAD_SMOOTHING).tanh(),
-            _ if modes.load_sign == LOAD_DIRECTION_UNDECIDED => {
-                (normal_force / UNDECIDED_LOAD_SCALE).tanh()
-            }
-            _ => modes.load_sign,
-        };
+        let load_sign = load_sign(modes, normal_force);
         let state = MeshState {
             flank_force: normal_force,
             friction_load: load_sign * normal_force,
@@ -426,6 +457,30 @@ where
             damping_power,
             kinematics: kin,
         })
+    }
+}
+
+/// A contact's kinematics (forcing error applied), clearance h (m), normal force F (N) and
+/// damping power (W) at one instant: what [`GearContact::evaluate`] builds on.
+struct LoadedFlank {
+    kinematics: MeshKinematics,
+    forcing: ForcingValue,
+    clearance: f64,
+    normal_force: f64,
+    damping_power: f64,
+}
+
+/// The load direction s the friction sees the normal force F with. Event-free friction sees
+/// the load |F| smoothed within ±F_s of a reversal (s = tanh(F/F_s), so s·F has no kink);
+/// the state machine's modes see the load direction of `modes` (s·F, linear through a
+/// reversal), tanh(F/F_u) while it is undecided.
+fn load_sign(modes: MeshModes, normal_force: f64) -> f64 {
+    match modes.friction {
+        FrictionMode::EventFree => (normal_force / EVENT_FREE_LOAD_SMOOTHING).tanh(),
+        _ if modes.load_sign == LOAD_DIRECTION_UNDECIDED => {
+            (normal_force / UNDECIDED_LOAD_SCALE).tanh()
+        }
+        _ => modes.load_sign,
     }
 }
 
@@ -567,6 +622,78 @@ mod tests {
                 moment.abs() < 1e-9 * e.normal_force.abs(),
                 "internal {internal}: {moment}"
             );
+        }
+    }
+
+    #[derive(Debug, Clone, Serialize, Deserialize)]
+    struct Viscoelastic(f64, f64);
+    #[typetag::serde(name = "test_viscoelastic")]
+    impl StiffnessLaw for Viscoelastic {
+        fn force(&self, c: &Compression) -> StiffnessParts {
+            StiffnessParts {
+                elastic: self.0 * c.deformation,
+                damping: self.1 * c.rate,
+            }
+        }
+    }
+
+    /// The load a guard reads, s·F, is the evaluation's to the bit: with and without
+    /// backlash, on either flank and apart, in every friction mode and load direction, with
+    /// the wheels moving either way (the damping clip holds the force in some cases).
+    #[test]
+    fn the_friction_load_alone_is_the_evaluations_to_the_bit() {
+        for internal in [false, true] {
+            for backlash in [0.0, 1e-4] {
+                let mut c = GearContact::new(
+                    contact(internal, 0.05).pair().clone(),
+                    Box::new(Mu(0.05)) as Box<dyn FrictionLaw>,
+                    Box::new(Viscoelastic(1e8, 1e6)) as Box<dyn StiffnessLaw>,
+                    Box::new(Wobble) as Box<dyn ForcingError>,
+                );
+                if backlash > 0.0 {
+                    c = c.with_backlash(backlash).unwrap();
+                }
+                let a0 = c.pair().nominal_centre_distance;
+                let (ra, rb) = placed(a0, 0.0, 0.0, 0.0, internal);
+                c.assemble_at(&ra, &rb).unwrap();
+                let mut loads = 0;
+                for (phi_b, reverse) in [-0.02, -3e-3, -1e-6, 0.0, 1e-6, 3e-3, 0.02]
+                    .into_iter()
+                    .flat_map(|phi_b| [(phi_b, false), (phi_b, true)])
+                {
+                    let (mut wa, mut wb) = placed(a0, 0.4, 0.01, phi_b, internal);
+                    if reverse {
+                        for w in [&mut wa, &mut wb] {
+                            w.velocity = -w.velocity;
+                            w.angular_velocity = -w.angular_velocity;
+                        }
+                    }
+                    for flank in [FlankMode::Drive, FlankMode::Coast, FlankMode::Separated] {
+                        for friction in [
+                            FrictionMode::EventFree,
+                            FrictionMode::Forward,
+                            FrictionMode::Backward,
+                            FrictionMode::Stuck(0.3),
+                        ] {
+                            for load_sign in [1.0, -1.0, LOAD_DIRECTION_UNDECIDED] {
+                                let modes = MeshModes {
+                                    flank,
+                                    friction,
+                                    load_sign,
+                                };
+                                let e = c.evaluate(&wa, &wb, modes).unwrap();
+                                let load = c.friction_load(&wa, &wb, modes).unwrap();
+                                assert_eq!(load.to_bits(), e.mesh.friction_load.to_bits());
+                                loads += usize::from(load != 0.0);
+                            }
+                        }
+                    }
+                }
+                assert!(
+                    loads > 50,
+                    "internal {internal}, backlash {backlash}: only {loads} loaded cases"
+                );
+            }
         }
     }
 

@@ -102,6 +102,23 @@ pub struct Dynamics {
     pub(crate) counters: Counters,
     /// Whether an element may still have a mode to settle ([`Dynamics::settle_modes`]).
     unsettled: bool,
+    /// Whether the derivative being evaluated is a sample's: the elements then record while
+    /// they are applied, where they can ([`ForceElement::apply_and_record`]).
+    ///
+    /// [`ForceElement::apply_and_record`]: crate::ForceElement::apply_and_record
+    sampling: bool,
+    /// Per element, its part of the sample being taken.
+    applied_records: Vec<AppliedRecord>,
+}
+
+/// An element's part of a sample taken while the loads are applied.
+#[derive(Debug, Clone, Default)]
+struct AppliedRecord {
+    /// Whether the sample records the element.
+    wanted: bool,
+    /// Whether `values` hold its channels (else `record` is asked after the solve).
+    recorded: bool,
+    values: Vec<f64>,
 }
 
 impl Dynamics {
@@ -152,6 +169,8 @@ impl Dynamics {
             non_finite: None,
             counters: Counters::default(),
             unsettled: true,
+            sampling: false,
+            applied_records: vec![AppliedRecord::default(); model.elements.len()],
             model,
         }
     }
@@ -243,9 +262,23 @@ impl Dynamics {
     /// the first element after which the loads are not finite, and returns it.
     fn add_element_loads(&mut self, t: f64, x: &[f64], find_non_finite: bool) -> Option<NonFinite> {
         self.loads.clear();
-        for (e, &offset) in self.model.elements.iter().zip(&self.state_offsets) {
+        for (i, (e, &offset)) in self
+            .model
+            .elements
+            .iter()
+            .zip(&self.state_offsets)
+            .enumerate()
+        {
             let ctx = element_context(t, &self.kin, 0.0, &x[offset..offset + e.state_count()], &[]);
-            if let Err(err) = e.apply(&ctx, &mut self.loads) {
+            let record = &mut self.applied_records[i];
+            let applied = if self.sampling && record.wanted {
+                record.values.clear();
+                e.apply_and_record(&ctx, &mut self.loads, &mut record.values)
+                    .map(|recorded| record.recorded = recorded)
+            } else {
+                e.apply(&ctx, &mut self.loads)
+            };
+            if let Err(err) = applied {
                 if self.failure.is_none() {
                     self.failure = Some(Failure {
                         time: t,
@@ -630,8 +663,14 @@ impl Dynamics {
         elements: Option<&[(bool, usize)]>,
         row: &mut Vec<f64>,
     ) {
+        for (i, r) in self.applied_records.iter_mut().enumerate() {
+            r.wanted = elements.is_none_or(|s| s[i].0);
+            r.recorded = false;
+        }
         let mut dx = vec![0.0; x.len()];
+        self.sampling = true;
         self.derivative(t, x, &mut dx);
+        self.sampling = false;
         self.failure = None;
         let bearings = self.joint_forces();
         row.clear();
@@ -651,6 +690,9 @@ impl Dynamics {
         for (i, e) in self.model.elements.iter().enumerate() {
             match elements.map(|r| r[i]) {
                 Some((false, count)) => row.resize(row.len() + count, 0.0),
+                _ if self.applied_records[i].recorded => {
+                    row.extend_from_slice(&self.applied_records[i].values)
+                }
                 _ => e.record(&self.context(i, t, x), row),
             }
         }

@@ -1,16 +1,19 @@
 //! A run that records some channels only: the same values, bit for bit, as the full run's
 //! columns, in the order asked; an element none of whose channels is recorded is not asked
 //! for its values (so the cost of a sample does not grow with the channels left out); an
-//! unknown name is refused by name.
+//! unknown name is refused by name. A mesh recorded while it is applied (one evaluation a
+//! sample) records what its `record` after the solve would, stuck or sliding.
 
 mod common;
 
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-use common::{stick_slip_flywheel, stick_slip_flywheel_builder};
+use common::{lossy_contact, pair, stick_slip_flywheel, stick_slip_flywheel_builder};
+use gear_friction::Coulomb;
 use planar_mech::{
-    simulate, simulate_recording, BodyTable, ChannelSpec, Control, ElementContext, ElementError,
-    ForceElement, Loads, Model, ModelError, SimulationError, SimulationOptions,
+    simulate, simulate_recording, Anchor, AppliedTorque, BodySpec, BodyTable, ChannelSpec, Control,
+    ElementContext, ElementError, ForceElement, GearMesh, Joint, Loads, Model, ModelBuilder,
+    ModelError, Signal, SimulationError, SimulationOptions, HOUSING,
 };
 
 /// How often a [`Probe`] was asked for its channel.
@@ -98,4 +101,119 @@ fn an_element_left_out_is_not_asked_and_an_unknown_channel_is_refused() {
         matches!(&err, SimulationError::UnknownChannel { name } if name == "probe.cnt"),
         "{err}"
     );
+}
+
+/// An element recorded the default way, by `record` after the solve: everything else is the
+/// element's own.
+#[derive(Debug, Clone)]
+struct RecordedAfterTheSolve<E>(E);
+
+impl<E: ForceElement + Clone> ForceElement for RecordedAfterTheSolve<E> {
+    fn name(&self) -> &str {
+        self.0.name()
+    }
+    fn bind(&mut self, bodies: &BodyTable) -> Result<(), ModelError> {
+        self.0.bind(bodies)
+    }
+    fn prepare(
+        &mut self,
+        reference: &ElementContext,
+        initial: &ElementContext,
+    ) -> Result<(), ModelError> {
+        self.0.prepare(reference, initial)
+    }
+    fn apply(&self, ctx: &ElementContext, loads: &mut Loads) -> Result<(), ElementError> {
+        self.0.apply(ctx, loads)
+    }
+    fn channels(&self) -> Vec<ChannelSpec> {
+        self.0.channels()
+    }
+    fn record(&self, ctx: &ElementContext, out: &mut Vec<f64>) {
+        self.0.record(ctx, out)
+    }
+    fn guard_count(&self) -> usize {
+        self.0.guard_count()
+    }
+    fn guards(&self, ctx: &ElementContext, out: &mut [f64]) {
+        self.0.guards(ctx, out)
+    }
+    fn update_mode(&mut self, ctx: &ElementContext) -> Option<&'static str> {
+        self.0.update_mode(ctx)
+    }
+    fn settle_mode(&mut self, ctx: &ElementContext) -> bool {
+        self.0.settle_mode(ctx)
+    }
+    fn mode_name(&self) -> &'static str {
+        self.0.mode_name()
+    }
+    fn can_lock(&self) -> bool {
+        self.0.can_lock()
+    }
+    fn lock(&self) -> Option<(Anchor, Anchor)> {
+        self.0.lock()
+    }
+}
+
+/// Two wheels held by a Coulomb mesh (μ = 0.1) under 10 N·m on A until a ramp on B breaks
+/// the mesh away (at ≈ 19 N·m); the mesh as `mesh`, built by `wrap`.
+fn stuck_then_sliding(wrap: impl FnOnce(GearMesh) -> Box<dyn ForceElement>) -> Model {
+    let (k, p) = (1e8, pair(20, 40, false));
+    let force = 10.0 / (p.wheel_a.base_radius + p.wheel_b.base_radius);
+    let a = p.nominal_centre_distance;
+    let law = Box::new(Coulomb::new(0.1, 1.0).unwrap());
+    let mut m = ModelBuilder::new();
+    m.body(
+        BodySpec::new("a", 0.5, 1e-4, HOUSING, Joint::revolute(0.0, 0.0))
+            .at(&[force / k / p.wheel_a.base_radius]),
+    )
+    .body(BodySpec::new(
+        "b",
+        1.0,
+        4e-4,
+        HOUSING,
+        Joint::revolute(a, 0.0),
+    ))
+    .boxed_element(wrap(GearMesh::new(
+        "mesh",
+        "a",
+        "b",
+        lossy_contact(p, law, k, 2e3),
+    )))
+    .element(AppliedTorque::new("drive", "a", Signal::constant(10.0)))
+    .element(AppliedTorque::new(
+        "hold",
+        "b",
+        Signal::Ramp {
+            height: 40.0,
+            duration: 0.1,
+            offset: 0.0,
+            start_time: 0.0,
+        },
+    ));
+    m.build().unwrap()
+}
+
+#[test]
+fn a_mesh_recorded_while_applied_records_what_it_would_after_the_solve() {
+    let options = SimulationOptions::new(0.1, 1e-3);
+    let early = simulate(stuck_then_sliding(|m| Box::new(m)), &options).unwrap();
+    let after = simulate(
+        stuck_then_sliding(|m| Box::new(RecordedAfterTheSolve(m))),
+        &options,
+    )
+    .unwrap();
+    let modes = early.channel("mesh.mode").unwrap();
+    assert!(
+        modes.contains(&0.0) && modes.iter().any(|&m| m != 0.0),
+        "{modes:?}"
+    );
+    assert_eq!(early.time, after.time);
+    for ((name, _), (column, other)) in early
+        .channels
+        .iter()
+        .zip(early.columns.iter().zip(&after.columns))
+    {
+        let bits = |c: &[f64]| c.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+        assert_eq!(bits(column), bits(other), "{name}");
+    }
 }

@@ -176,6 +176,18 @@ where
     /// (520 bytes) is then handed on without a copy into another `Result`.
     pub fn evaluate(&self, ctx: &ElementContext) -> Result<MeshEvaluation, GearError> {
         let (a, b) = (ctx.frame(self.anchors[0]), ctx.frame(self.anchors[1]));
+        self.contact.evaluate(&a, &b, self.modes(ctx))
+    }
+
+    /// The load s·F (N) the friction sees at this instant: [`GearMesh::evaluate`]'s
+    /// `mesh.friction_load`, without the friction and the wrenches.
+    fn friction_load(&self, ctx: &ElementContext) -> Result<f64, GearError> {
+        let (a, b) = (ctx.frame(self.anchors[0]), ctx.frame(self.anchors[1]));
+        self.contact.friction_load(&a, &b, self.modes(ctx))
+    }
+
+    /// The discrete state the contact is evaluated in.
+    fn modes(&self, ctx: &ElementContext) -> MeshModes {
         let friction = match (self.delegated, self.friction.map(|f| f.state)) {
             (Some(Delegated::Forward), _) | (None, Some(SlipState::Forward)) => {
                 FrictionMode::Forward
@@ -189,12 +201,11 @@ where
             (Some(Delegated::Held(_)), _) => FrictionMode::Stuck(self.held_moment()),
             (None, None) => FrictionMode::EventFree,
         };
-        let modes = MeshModes {
+        MeshModes {
             flank: self.flank,
             friction,
             load_sign: self.load_sign.unwrap_or(1.0),
-        };
-        self.contact.evaluate(&a, &b, modes)
+        }
     }
 
     /// Takes an undecided load direction from the load of `e` once |F| ≥ `LOAD_DECISION` (the
@@ -218,14 +229,15 @@ where
         e: &MeshEvaluation,
         ctx: &ElementContext,
     ) -> (f64, f64, f64) {
-        let (a, b) = (ctx.frame(self.anchors[0]), ctx.frame(self.anchors[1]));
         let lever = e.kinematics.geometry.friction_lever;
         let limit = |d| self.contact.static_force(e, d).unwrap_or(0.0) * lever;
-        (
-            a.angular_velocity - b.angular_velocity,
-            limit(1.0),
-            limit(-1.0),
-        )
+        (self.relative_speed(ctx), limit(1.0), limit(-1.0))
+    }
+
+    /// Relative speed ω_A − ω_B of the wheels, rad/s.
+    fn relative_speed(&self, ctx: &ElementContext) -> f64 {
+        let (a, b) = (ctx.frame(self.anchors[0]), ctx.frame(self.anchors[1]));
+        a.angular_velocity - b.angular_velocity
     }
 
     fn gear_error(&self, e: GearError) -> ModelError {
@@ -304,9 +316,25 @@ where
 
     fn apply(&self, ctx: &ElementContext, loads: &mut Loads) -> Result<(), ElementError> {
         let e = self.evaluate(ctx)?;
-        loads.add(self.anchors[0], e.wheel_a.force, e.wheel_a.torque);
-        loads.add(self.anchors[1], e.wheel_b.force, e.wheel_b.torque);
+        self.add_wrenches(&e, loads);
         Ok(())
+    }
+
+    /// Records from the applied evaluation unless the mesh is stuck (its friction is the
+    /// lock moment, known after the solve).
+    fn apply_and_record(
+        &self,
+        ctx: &ElementContext,
+        loads: &mut Loads,
+        out: &mut Vec<f64>,
+    ) -> Result<bool, ElementError> {
+        if self.lock().is_some() || matches!(self.delegated, Some(Delegated::Locked)) {
+            return self.apply(ctx, loads).map(|()| false);
+        }
+        let e = self.evaluate(ctx)?;
+        self.add_wrenches(&e, loads);
+        self.record_evaluation(Some(&e), out);
+        Ok(true)
     }
 
     fn channels(&self) -> Vec<ChannelSpec> {
@@ -346,36 +374,7 @@ where
     }
 
     fn record(&self, ctx: &ElementContext, out: &mut Vec<f64>) {
-        match self.evaluate(ctx) {
-            Ok(e) => {
-                let mode = match (self.delegated, self.friction) {
-                    (Some(Delegated::Forward), _) => 1.0,
-                    (Some(Delegated::Backward), _) => -1.0,
-                    (Some(_), _) => 0.0,
-                    (None, Some(f)) => f.as_number(),
-                    (None, None) => {
-                        e.kinematics.sliding_speed.signum()
-                            * f64::from(e.kinematics.sliding_speed != 0.0)
-                    }
-                };
-                out.extend([
-                    e.normal_force,
-                    e.friction_force,
-                    e.kinematics.transmission,
-                    e.wheel_a.torque,
-                    e.wheel_b.torque,
-                    e.kinematics.geometry.pressure_angle,
-                    e.kinematics.centre_line_angle,
-                    e.loss_power,
-                    e.damping_power,
-                    mode,
-                ])
-            }
-            Err(_) => out.extend([f64::NAN; 10]),
-        }
-        if self.clearance {
-            out.push(self.flank.as_number());
-        }
+        self.record_evaluation(self.evaluate(ctx).ok().as_ref(), out);
     }
 
     fn guard_count(&self) -> usize {
@@ -384,20 +383,39 @@ where
             + usize::from(self.load_sign.is_some())
     }
 
+    /// The contact is evaluated only for the guards that need it: the clearance guards and a
+    /// stuck mesh's limits take the whole evaluation, the load direction the friction load
+    /// alone, a sliding mesh's friction guards only the relative speed.
     fn guards(&self, ctx: &ElementContext, out: &mut [f64]) {
-        let Ok(e) = self.evaluate(ctx) else { return };
+        let stuck = self.friction.is_some_and(|f| f.is_stuck());
+        let e = if self.clearance || stuck {
+            match self.evaluate(ctx) {
+                Ok(e) => Some(e),
+                Err(_) => return,
+            }
+        } else {
+            None
+        };
         let mut i = 0;
-        if self.clearance {
-            out[..2].copy_from_slice(&self.contact.guards(&e));
+        if let Some(e) = e.as_ref().filter(|_| self.clearance) {
+            out[..2].copy_from_slice(&self.contact.guards(e));
             i = 2;
         }
         if let Some(f) = self.friction {
-            let (w, forward, backward) = self.friction_terms(&e, ctx);
+            let (w, forward, backward) = match &e {
+                Some(e) if stuck => self.friction_terms(e, ctx),
+                _ => (self.relative_speed(ctx), 0.0, 0.0),
+            };
             out[i..i + 2].copy_from_slice(&f.guards(w, ctx.lock_moment, forward, backward));
             i += 2;
         }
         if self.load_sign.is_some() {
-            out[i] = e.mesh.friction_load + self.load_threshold; // s·F + F_hys
+            let load = match &e {
+                Some(e) => Ok(e.mesh.friction_load),
+                None => self.friction_load(ctx),
+            };
+            let Ok(load) = load else { return };
+            out[i] = load + self.load_threshold; // s·F + F_hys
         }
     }
 
@@ -465,6 +483,46 @@ where
     S: StiffnessLaw + ?Sized,
     E: ForcingError + ?Sized,
 {
+    /// Adds the wrenches of evaluation `e` on both wheels to `loads`.
+    fn add_wrenches(&self, e: &MeshEvaluation, loads: &mut Loads) {
+        loads.add(self.anchors[0], e.wheel_a.force, e.wheel_a.torque);
+        loads.add(self.anchors[1], e.wheel_b.force, e.wheel_b.torque);
+    }
+
+    /// Appends the channel values of evaluation `e` (NaN where it failed: `None`) to `out`.
+    fn record_evaluation(&self, e: Option<&MeshEvaluation>, out: &mut Vec<f64>) {
+        match e {
+            Some(e) => {
+                let mode = match (self.delegated, self.friction) {
+                    (Some(Delegated::Forward), _) => 1.0,
+                    (Some(Delegated::Backward), _) => -1.0,
+                    (Some(_), _) => 0.0,
+                    (None, Some(f)) => f.as_number(),
+                    (None, None) => {
+                        e.kinematics.sliding_speed.signum()
+                            * f64::from(e.kinematics.sliding_speed != 0.0)
+                    }
+                };
+                out.extend([
+                    e.normal_force,
+                    e.friction_force,
+                    e.kinematics.transmission,
+                    e.wheel_a.torque,
+                    e.wheel_b.torque,
+                    e.kinematics.geometry.pressure_angle,
+                    e.kinematics.centre_line_angle,
+                    e.loss_power,
+                    e.damping_power,
+                    mode,
+                ])
+            }
+            None => out.extend([f64::NAN; 10]),
+        }
+        if self.clearance {
+            out.push(self.flank.as_number());
+        }
+    }
+
     fn flank_name(&self) -> &'static str {
         if !self.clearance {
             return "no clearance";

@@ -195,6 +195,21 @@ pub trait ForceElement: DynClone + Debug + Send + Sync {
     /// Adds the element's wrenches to `loads`.
     fn apply(&self, ctx: &ElementContext, loads: &mut Loads) -> Result<(), ElementError>;
 
+    /// [`ForceElement::apply`] while a sample is taken, and — where the element's channels
+    /// need nothing that only the solve of the equations of motion gives (its lock moment,
+    /// the accelerations) — its [`ForceElement::record`] values from the same evaluation,
+    /// appended to `out`: returns whether it recorded. The sample then takes them instead of
+    /// calling `record` after the solve; they must be the values `record` would write. The
+    /// default applies and records nothing (`record` is called, which is always right).
+    fn apply_and_record(
+        &self,
+        ctx: &ElementContext,
+        loads: &mut Loads,
+        _out: &mut Vec<f64>,
+    ) -> Result<bool, ElementError> {
+        self.apply(ctx, loads).map(|()| false)
+    }
+
     /// Channels the element records, in the order `record` writes them.
     fn channels(&self) -> Vec<ChannelSpec> {
         vec![]
