@@ -483,7 +483,9 @@ where
     S: StiffnessLaw + ?Sized,
     E: ForcingError + ?Sized,
 {
-    /// Adds the wrenches of evaluation `e` on both wheels to `loads`.
+    /// Adds the wrenches of evaluation `e` on both wheels to `loads`. Inlined, so that `e`
+    /// is read where `evaluate` left it (called, it copied the 520 bytes twice).
+    #[inline(always)]
     fn add_wrenches(&self, e: &MeshEvaluation, loads: &mut Loads) {
         loads.add(self.anchors[0], e.wheel_a.force, e.wheel_a.torque);
         loads.add(self.anchors[1], e.wheel_b.force, e.wheel_b.torque);
