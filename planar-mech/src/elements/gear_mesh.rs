@@ -387,35 +387,11 @@ where
     /// stuck mesh's limits take the whole evaluation, the load direction the friction load
     /// alone, a sliding mesh's friction guards only the relative speed.
     fn guards(&self, ctx: &ElementContext, out: &mut [f64]) {
-        let stuck = self.friction.is_some_and(|f| f.is_stuck());
-        let e = if self.clearance || stuck {
-            match self.evaluate(ctx) {
-                Ok(e) => Some(e),
-                Err(_) => return,
-            }
+        if self.clearance || self.friction.is_some_and(|f| f.is_stuck()) {
+            let Ok(e) = self.evaluate(ctx) else { return };
+            self.write_guards(ctx, Some(&e), out);
         } else {
-            None
-        };
-        let mut i = 0;
-        if let Some(e) = e.as_ref().filter(|_| self.clearance) {
-            out[..2].copy_from_slice(&self.contact.guards(e));
-            i = 2;
-        }
-        if let Some(f) = self.friction {
-            let (w, forward, backward) = match &e {
-                Some(e) if stuck => self.friction_terms(e, ctx),
-                _ => (self.relative_speed(ctx), 0.0, 0.0),
-            };
-            out[i..i + 2].copy_from_slice(&f.guards(w, ctx.lock_moment, forward, backward));
-            i += 2;
-        }
-        if self.load_sign.is_some() {
-            let load = match &e {
-                Some(e) => Ok(e.mesh.friction_load),
-                None => self.friction_load(ctx),
-            };
-            let Ok(load) = load else { return };
-            out[i] = load + self.load_threshold; // s·F + F_hys
+            self.write_guards(ctx, None, out);
         }
     }
 
@@ -483,6 +459,34 @@ where
     S: StiffnessLaw + ?Sized,
     E: ForcingError + ?Sized,
 {
+    /// Writes the guards from the evaluation `e`, or — without one (no clearance, not
+    /// stuck) — from the relative speed and the friction load.
+    fn write_guards(&self, ctx: &ElementContext, e: Option<&MeshEvaluation>, out: &mut [f64]) {
+        let mut i = 0;
+        if let Some(e) = e.filter(|_| self.clearance) {
+            out[..2].copy_from_slice(&self.contact.guards(e));
+            i = 2;
+        }
+        if let Some(f) = self.friction {
+            let (w, forward, backward) = match e {
+                Some(e) if f.is_stuck() => self.friction_terms(e, ctx),
+                _ => (self.relative_speed(ctx), 0.0, 0.0),
+            };
+            out[i..i + 2].copy_from_slice(&f.guards(w, ctx.lock_moment, forward, backward));
+            i += 2;
+        }
+        if self.load_sign.is_some() {
+            let load = match e {
+                Some(e) => e.mesh.friction_load,
+                None => match self.friction_load(ctx) {
+                    Ok(load) => load,
+                    Err(_) => return,
+                },
+            };
+            out[i] = load + self.load_threshold; // s·F + F_hys
+        }
+    }
+
     /// Adds the wrenches of evaluation `e` on both wheels to `loads`. Inlined, so that `e`
     /// is read where `evaluate` left it (called, it copied the 520 bytes twice).
     #[inline(always)]
