@@ -596,12 +596,10 @@ impl Session<'_> {
         };
         let mut outputs = vec![];
         system.borrow_mut().channel_values(at, &y, &mut outputs);
-        let run = &mut self.recorder.run;
-        run.time.clear();
-        run.columns.iter_mut().for_each(Vec::clear);
+        self.recorder.clear_rows();
         Ok(Reply {
             outputs,
-            events: std::mem::take(&mut run.events),
+            events: std::mem::take(&mut self.recorder.run.events),
         })
     }
 }

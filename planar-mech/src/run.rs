@@ -86,26 +86,10 @@ impl Run {
         self.channel(name).and_then(|c| c.last().copied())
     }
 
-    /// Appends a row (values in channel order).
-    pub(crate) fn push_row(&mut self, t: f64, values: &[f64]) {
-        self.time.push(t);
-        for (c, v) in self.columns.iter_mut().zip(values) {
-            c.push(*v);
-        }
-    }
-
     /// Adds a derived channel (same length as `time`).
     pub fn add_channel(&mut self, name: &str, unit: &'static str, values: Vec<f64>) {
         self.channels.push((name.to_string(), unit));
         self.columns.push(values);
-    }
-
-    /// Removes the last row.
-    pub(crate) fn pop_row(&mut self) {
-        self.time.pop();
-        for c in &mut self.columns {
-            c.pop();
-        }
     }
 
     /// Writes the run as CSV: header `time [s]`, `name [unit]`, …; full precision.
@@ -152,5 +136,96 @@ impl Run {
             writeln!(w)?;
         }
         w.flush()
+    }
+}
+
+/// Rows on their way into a [`Run`], kept side by side (row-major) and moved into the run's
+/// columns [`RowBlock::ROWS`] rows at a time.
+///
+/// A row appended straight to a run writes one value into each of its columns, every one in
+/// a cache line and a page of its own: with a thousand channels each of those stores misses
+/// (the 100-mesh chain's samples spent a quarter of its run there). Here a sample is one
+/// contiguous copy, and a column takes its rows as one contiguous copy too.
+#[derive(Debug, Clone, Default)]
+pub(crate) struct RowBlock {
+    time: Vec<f64>,
+    /// `values[k * width + c]`: channel c of row k.
+    values: Vec<f64>,
+}
+
+impl RowBlock {
+    /// Rows gathered before they join the columns.
+    const ROWS: usize = 32;
+
+    /// Appends a row (`values` in channel order) for `run`, moving the block into it when
+    /// full.
+    pub(crate) fn push(&mut self, run: &mut Run, t: f64, values: &[f64]) {
+        self.time.push(t);
+        self.values.extend_from_slice(values);
+        if self.time.len() == Self::ROWS {
+            self.flush(run);
+        }
+    }
+
+    /// Removes the last row appended, from the block or else from `run`.
+    pub(crate) fn pop(&mut self, run: &mut Run) {
+        if self.time.pop().is_some() {
+            self.values.truncate(self.time.len() * run.columns.len());
+        } else {
+            run.time.pop();
+            for c in &mut run.columns {
+                c.pop();
+            }
+        }
+    }
+
+    /// Moves the rows gathered into `run`'s columns.
+    pub(crate) fn flush(&mut self, run: &mut Run) {
+        let (rows, width) = (self.time.len(), run.columns.len());
+        run.time.extend_from_slice(&self.time);
+        let mut column_rows = [0.0; Self::ROWS];
+        for (c, column) in run.columns.iter_mut().enumerate() {
+            for (k, v) in column_rows[..rows].iter_mut().enumerate() {
+                *v = self.values[k * width + c];
+            }
+            column.extend_from_slice(&column_rows[..rows]);
+        }
+        self.clear();
+    }
+
+    /// Drops the rows gathered.
+    pub(crate) fn clear(&mut self) {
+        self.time.clear();
+        self.values.clear();
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Rows through the block land in the columns in order, across flushes, and a pop takes
+    /// the last row whether it is still in the block or already in the run.
+    #[test]
+    fn rows_through_the_block_are_the_rows_pushed() {
+        let mut run = Run {
+            columns: vec![vec![]; 3],
+            ..Run::default()
+        };
+        let mut block = RowBlock::default();
+        let row = |k: usize| [k as f64, -(k as f64), 0.5 * k as f64];
+        let rows = 2 * RowBlock::ROWS + 5;
+        for k in 0..rows {
+            block.push(&mut run, k as f64, &row(k));
+        }
+        block.pop(&mut run); // from the block
+        block.flush(&mut run);
+        block.pop(&mut run); // from the run
+        let kept = rows - 2;
+        assert_eq!(run.time, (0..kept).map(|k| k as f64).collect::<Vec<_>>());
+        for (c, column) in run.columns.iter().enumerate() {
+            let expected: Vec<f64> = (0..kept).map(|k| row(k)[c]).collect();
+            assert_eq!(column, &expected, "column {c}");
+        }
     }
 }

@@ -17,7 +17,7 @@ use crate::equations::{Equations, HostVector};
 use crate::error::{SimulationError, SolverContext};
 use crate::linear::OperatingPoint;
 use crate::model::Model;
-use crate::run::{Event, Run, Statistics};
+use crate::run::{Event, RowBlock, Run, Statistics};
 use crate::system::Dynamics;
 
 /// The stiff integration method.
@@ -352,7 +352,7 @@ pub(crate) fn start(
     system.borrow().check_channel_contract(t0, x0)?;
     let changed = system.borrow_mut().update_modes(t0, x0);
     if changed.is_empty() {
-        recorder.run.pop_row();
+        recorder.pop_row();
     } else {
         recorder.log_events(system, t0, changed, options)?;
     }
@@ -787,6 +787,8 @@ pub(crate) struct Recorder {
     sampling_evaluations: usize,
     /// Every channel's value at the sample.
     row: Vec<f64>,
+    /// The rows sampled since the run's columns last took them.
+    pending: RowBlock,
     /// The recorded channels' places in `row` (`None`: all) and their values.
     selection: Option<(Vec<usize>, Vec<f64>)>,
     /// Per element: whether one of its channels is recorded, and how many it has.
@@ -836,6 +838,7 @@ impl Recorder {
             recent_events: vec![vec![]; element_count],
             sampling_evaluations: 0,
             row: vec![],
+            pending: RowBlock::default(),
             selection: selection.map(|s| (s, vec![])),
             elements,
         }
@@ -880,6 +883,7 @@ impl Recorder {
         system: &Dynamics,
         restarts: usize,
     ) {
+        self.pending.flush(&mut self.run);
         self.run.statistics = Statistics {
             steps: stats.number_of_steps,
             rejected_steps: stats.number_of_error_test_failures,
@@ -909,10 +913,22 @@ impl Recorder {
             Some((places, values)) => {
                 values.clear();
                 values.extend(places.iter().map(|&i| self.row[i]));
-                self.run.push_row(t, values);
+                self.pending.push(&mut self.run, t, values);
             }
-            None => self.run.push_row(t, &self.row),
+            None => self.pending.push(&mut self.run, t, &self.row),
         }
+    }
+
+    /// Removes the last row sampled.
+    pub(crate) fn pop_row(&mut self) {
+        self.pending.pop(&mut self.run);
+    }
+
+    /// Drops the rows sampled (kept: the event log).
+    pub(crate) fn clear_rows(&mut self) {
+        self.pending.clear();
+        self.run.time.clear();
+        self.run.columns.iter_mut().for_each(Vec::clear);
     }
 }
 
