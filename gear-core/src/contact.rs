@@ -319,17 +319,30 @@ where
         self.static_force(eval, 1.0).is_some()
     }
 
-    /// The load the friction sees, s·F (N), at one instant in the discrete state `modes`: the
-    /// `friction_load` of [`GearContact::evaluate`]'s mesh state, to the bit, without the
-    /// friction law and the wrenches (a load-direction guard needs no more).
-    pub fn friction_load(
+    /// What the guards of a mesh read at one instant in the discrete state `modes`, to the
+    /// bit as [`GearContact::evaluate`] gives them, without the friction law and the wrenches:
+    /// the clearance guards from the kinematics alone, and — with `with_load` — the friction
+    /// load s·F, which takes the stiffness law too.
+    pub fn guard_values(
         &self,
         a: &WheelState,
         b: &WheelState,
         modes: MeshModes,
-    ) -> Result<f64, GearError> {
-        let loaded = self.loaded_flank(a, b, modes.flank)?;
-        Ok(load_sign(modes, loaded.normal_force) * loaded.normal_force)
+        with_load: bool,
+    ) -> Result<GuardValues, GearError> {
+        if with_load {
+            let loaded = self.loaded_flank(a, b, modes.flank)?;
+            Ok(GuardValues {
+                clearance: backlash::guards(loaded.kinematics.transmission, loaded.clearance),
+                friction_load: Some(load_sign(modes, loaded.normal_force) * loaded.normal_force),
+            })
+        } else {
+            let (kin, forcing) = self.kinematics(a, b)?;
+            Ok(GuardValues {
+                clearance: backlash::guards(kin.transmission + forcing, self.clearance_of(&kin)),
+                friction_load: None,
+            })
+        }
     }
 
     /// The kinematics with the forcing error applied, and the normal force of the flank
@@ -458,6 +471,17 @@ where
             kinematics: kin,
         })
     }
+}
+
+/// What a mesh's guards read ([`GearContact::guard_values`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GuardValues {
+    /// ξ − h and ξ + h (m): their sign changes are the contact and separation events of a
+    /// contact with clearance ([`GearContact::guards`]).
+    pub clearance: [f64; 2],
+    /// The load s·F (N) the friction sees (`mesh.friction_load` of an evaluation), where asked
+    /// for.
+    pub friction_load: Option<f64>,
 }
 
 /// A contact's kinematics (forcing error applied), clearance h (m), normal force F (N) and
@@ -637,11 +661,11 @@ mod tests {
         }
     }
 
-    /// The load a guard reads, s·F, is the evaluation's to the bit: with and without
+    /// What a guard reads — ξ ∓ h and s·F — is the evaluation's to the bit: with and without
     /// backlash, on either flank and apart, in every friction mode and load direction, with
     /// the wheels moving either way (the damping clip holds the force in some cases).
     #[test]
-    fn the_friction_load_alone_is_the_evaluations_to_the_bit() {
+    fn the_guard_values_are_the_evaluations_to_the_bit() {
         for internal in [false, true] {
             for backlash in [0.0, 1e-4] {
                 let mut c = GearContact::new(
@@ -682,9 +706,16 @@ mod tests {
                                     load_sign,
                                 };
                                 let e = c.evaluate(&wa, &wb, modes).unwrap();
-                                let load = c.friction_load(&wa, &wb, modes).unwrap();
-                                assert_eq!(load.to_bits(), e.mesh.friction_load.to_bits());
-                                loads += usize::from(load != 0.0);
+                                let bits = |v: [f64; 2]| v.map(f64::to_bits);
+                                for with_load in [false, true] {
+                                    let v = c.guard_values(&wa, &wb, modes, with_load).unwrap();
+                                    assert_eq!(bits(v.clearance), bits(c.guards(&e)));
+                                    assert_eq!(
+                                        v.friction_load.map(f64::to_bits),
+                                        with_load.then_some(e.mesh.friction_load.to_bits())
+                                    );
+                                }
+                                loads += usize::from(e.mesh.friction_load != 0.0);
                             }
                         }
                     }

@@ -44,8 +44,8 @@ mod wheel_side;
 pub use backlash::FlankMode;
 pub use bounds::{Bound, BACKLASH_RESOLUTION};
 pub use contact::{
-    FrictionMode, GearContact, MeshEvaluation, MeshModes, Wrench, EVENT_FREE_LOAD_SMOOTHING,
-    LOAD_DECISION, LOAD_DIRECTION_UNDECIDED, UNDECIDED_LOAD_SCALE,
+    FrictionMode, GearContact, GuardValues, MeshEvaluation, MeshModes, Wrench,
+    EVENT_FREE_LOAD_SMOOTHING, LOAD_DECISION, LOAD_DIRECTION_UNDECIDED, UNDECIDED_LOAD_SCALE,
 };
 pub use error::GearError;
 pub use kinematics::{AssembledPlacement, MeshKinematics, WheelState};

@@ -2,7 +2,8 @@
 
 use gear_core::{
     require_positive, Dotted, FlankMode, ForcingError, FrictionLaw, FrictionMode, GearContact,
-    GearError, MeshEvaluation, MeshModes, StiffnessLaw, LOAD_DECISION, LOAD_DIRECTION_UNDECIDED,
+    GearError, GuardValues, MeshEvaluation, MeshModes, StiffnessLaw, LOAD_DECISION,
+    LOAD_DIRECTION_UNDECIDED,
 };
 
 use super::stick_slip::{SlipState, StickSlip};
@@ -177,13 +178,6 @@ where
     pub fn evaluate(&self, ctx: &ElementContext) -> Result<MeshEvaluation, GearError> {
         let (a, b) = (ctx.frame(self.anchors[0]), ctx.frame(self.anchors[1]));
         self.contact.evaluate(&a, &b, self.modes(ctx))
-    }
-
-    /// The load s·F (N) the friction sees at this instant: [`GearMesh::evaluate`]'s
-    /// `mesh.friction_load`, without the friction and the wrenches.
-    fn friction_load(&self, ctx: &ElementContext) -> Result<f64, GearError> {
-        let (a, b) = (ctx.frame(self.anchors[0]), ctx.frame(self.anchors[1]));
-        self.contact.friction_load(&a, &b, self.modes(ctx))
     }
 
     /// The discrete state the contact is evaluated in.
@@ -383,15 +377,49 @@ where
             + usize::from(self.load_sign.is_some())
     }
 
-    /// The contact is evaluated only for the guards that need it: the clearance guards and a
-    /// stuck mesh's limits take the whole evaluation, the load direction the friction load
-    /// alone, a sliding mesh's friction guards only the relative speed.
+    /// The contact is evaluated only as far as its guards read it: a stuck mesh's limits
+    /// take the whole evaluation, the load direction the stiffness law, the clearance guards
+    /// the kinematics, a sliding mesh's friction guards only the relative speed.
     fn guards(&self, ctx: &ElementContext, out: &mut [f64]) {
-        if self.clearance || self.friction.is_some_and(|f| f.is_stuck()) {
+        let stuck = self.friction.is_some_and(|f| f.is_stuck());
+        let (values, limits) = if stuck {
             let Ok(e) = self.evaluate(ctx) else { return };
-            self.write_guards(ctx, Some(&e), out);
+            let (_, forward, backward) = self.friction_terms(&e, ctx);
+            let values = GuardValues {
+                clearance: self.contact.guards(&e),
+                friction_load: Some(e.mesh.friction_load),
+            };
+            (values, (forward, backward))
+        } else if self.clearance || self.load_sign.is_some() {
+            let (a, b) = (ctx.frame(self.anchors[0]), ctx.frame(self.anchors[1]));
+            let with_load = self.load_sign.is_some();
+            let Ok(values) = self
+                .contact
+                .guard_values(&a, &b, self.modes(ctx), with_load)
+            else {
+                return;
+            };
+            (values, (0.0, 0.0))
         } else {
-            self.write_guards(ctx, None, out);
+            let values = GuardValues {
+                clearance: [0.0; 2], // not a guard: no clearance
+                friction_load: None,
+            };
+            (values, (0.0, 0.0))
+        };
+        let mut i = 0;
+        if self.clearance {
+            out[..2].copy_from_slice(&values.clearance);
+            i = 2;
+        }
+        if let Some(f) = self.friction {
+            let (forward, backward) = limits;
+            let w = self.relative_speed(ctx);
+            out[i..i + 2].copy_from_slice(&f.guards(w, ctx.lock_moment, forward, backward));
+            i += 2;
+        }
+        if let (Some(_), Some(load)) = (self.load_sign, values.friction_load) {
+            out[i] = load + self.load_threshold; // s·F + F_hys
         }
     }
 
@@ -459,34 +487,6 @@ where
     S: StiffnessLaw + ?Sized,
     E: ForcingError + ?Sized,
 {
-    /// Writes the guards from the evaluation `e`, or — without one (no clearance, not
-    /// stuck) — from the relative speed and the friction load.
-    fn write_guards(&self, ctx: &ElementContext, e: Option<&MeshEvaluation>, out: &mut [f64]) {
-        let mut i = 0;
-        if let Some(e) = e.filter(|_| self.clearance) {
-            out[..2].copy_from_slice(&self.contact.guards(e));
-            i = 2;
-        }
-        if let Some(f) = self.friction {
-            let (w, forward, backward) = match e {
-                Some(e) if f.is_stuck() => self.friction_terms(e, ctx),
-                _ => (self.relative_speed(ctx), 0.0, 0.0),
-            };
-            out[i..i + 2].copy_from_slice(&f.guards(w, ctx.lock_moment, forward, backward));
-            i += 2;
-        }
-        if self.load_sign.is_some() {
-            let load = match e {
-                Some(e) => e.mesh.friction_load,
-                None => match self.friction_load(ctx) {
-                    Ok(load) => load,
-                    Err(_) => return,
-                },
-            };
-            out[i] = load + self.load_threshold; // s·F + F_hys
-        }
-    }
-
     /// Adds the wrenches of evaluation `e` on both wheels to `loads`. Inlined, so that `e`
     /// is read where `evaluate` left it (called, it copied the 520 bytes twice).
     #[inline(always)]

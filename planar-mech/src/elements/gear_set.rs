@@ -337,9 +337,13 @@ impl ForceElement for GearSet {
             m.guards(mesh_ctx, &mut out[i..i + n]);
             i += n;
         }
-        if let (Some(f), Ok((w, moment, forward, backward))) =
-            (self.friction, self.friction_terms(ctx))
-        {
+        // A sliding set's guards read its speed alone: the limits (every mesh evaluated)
+        // only where it is stuck.
+        let terms = match self.friction {
+            Some(f) if f.is_stuck() => self.friction_terms(ctx),
+            _ => Ok((self.speed(mesh_ctx), 0.0, 0.0, 0.0)),
+        };
+        if let (Some(f), Ok((w, moment, forward, backward))) = (self.friction, terms) {
             out[i..i + 2].copy_from_slice(&f.guards(w, moment, forward, backward));
         }
     }
