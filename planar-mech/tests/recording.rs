@@ -8,12 +8,12 @@ mod common;
 
 use std::sync::atomic::{AtomicUsize, Ordering};
 
-use common::{lossy_contact, pair, stick_slip_flywheel, stick_slip_flywheel_builder};
+use common::{lossy_contact, pair, spur_bodies, stick_slip_flywheel, stick_slip_flywheel_builder};
 use gear_friction::Coulomb;
 use planar_mech::{
-    simulate, simulate_recording, Anchor, AppliedTorque, BodySpec, BodyTable, ChannelSpec, Control,
-    ElementContext, ElementError, ForceElement, GearMesh, Joint, Loads, Model, ModelBuilder,
-    ModelError, Signal, SimulationError, SimulationOptions, HOUSING,
+    simulate, simulate_recording, Anchor, AppliedTorque, BodyTable, ChannelSpec, Control,
+    ElementContext, ElementError, ForceElement, GearMesh, Loads, Model, ModelBuilder, ModelError,
+    Signal, SimulationError, SimulationOptions,
 };
 
 /// How often a [`Probe`] was asked for its channel.
@@ -161,35 +161,27 @@ fn stuck_then_sliding(wrap: impl FnOnce(GearMesh) -> Box<dyn ForceElement>) -> M
     let force = 10.0 / (p.wheel_a.base_radius + p.wheel_b.base_radius);
     let a = p.nominal_centre_distance;
     let law = Box::new(Coulomb::new(0.1, 1.0).unwrap());
+    let [wheel_a, wheel_b] = spur_bodies(a, 1e-4, 4e-4);
     let mut m = ModelBuilder::new();
-    m.body(
-        BodySpec::new("a", 0.5, 1e-4, HOUSING, Joint::revolute(0.0, 0.0))
-            .at(&[force / k / p.wheel_a.base_radius]),
-    )
-    .body(BodySpec::new(
-        "b",
-        1.0,
-        4e-4,
-        HOUSING,
-        Joint::revolute(a, 0.0),
-    ))
-    .boxed_element(wrap(GearMesh::new(
-        "mesh",
-        "a",
-        "b",
-        lossy_contact(p, law, k, 2e3),
-    )))
-    .element(AppliedTorque::new("drive", "a", Signal::constant(10.0)))
-    .element(AppliedTorque::new(
-        "hold",
-        "b",
-        Signal::Ramp {
-            height: 40.0,
-            duration: 0.1,
-            offset: 0.0,
-            start_time: 0.0,
-        },
-    ));
+    m.body(wheel_a.at(&[force / k / p.wheel_a.base_radius]))
+        .body(wheel_b)
+        .boxed_element(wrap(GearMesh::new(
+            "mesh",
+            "a",
+            "b",
+            lossy_contact(p, law, k, 2e3),
+        )))
+        .element(AppliedTorque::new("drive", "a", Signal::constant(10.0)))
+        .element(AppliedTorque::new(
+            "hold",
+            "b",
+            Signal::Ramp {
+                height: 40.0,
+                duration: 0.1,
+                offset: 0.0,
+                start_time: 0.0,
+            },
+        ));
     m.build().unwrap()
 }
 
