@@ -18,7 +18,7 @@ use crate::error::{SimulationError, SolverContext};
 use crate::linear::OperatingPoint;
 use crate::model::Model;
 use crate::run::{Event, RowBlock, Run, Statistics};
-use crate::system::Dynamics;
+use crate::system::{Dynamics, SampleSelection};
 
 /// The stiff integration method.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
@@ -793,6 +793,8 @@ pub(crate) struct Recorder {
     selection: Option<(Vec<usize>, Vec<f64>)>,
     /// Per element: whether one of its channels is recorded, and how many it has.
     elements: Vec<(bool, usize)>,
+    /// Whether a bearing force is among the recorded channels.
+    bearing_forces: bool,
 }
 
 impl Recorder {
@@ -828,6 +830,10 @@ impl Recorder {
             .map(|_| Vec::with_capacity(rows))
             .collect();
         let element_count = system.model.elements.len();
+        let bearing_places = system.bearing_force_places();
+        let bearing_forces = selection
+            .as_ref()
+            .is_none_or(|s| s.iter().any(|i| bearing_places.contains(i)));
         Self {
             run: Run {
                 channels,
@@ -841,6 +847,7 @@ impl Recorder {
             pending: RowBlock::default(),
             selection: selection.map(|s| (s, vec![])),
             elements,
+            bearing_forces,
         }
     }
 
@@ -904,11 +911,16 @@ impl Recorder {
     }
 
     pub(crate) fn sample(&mut self, system: &RefCell<Dynamics>, t: f64, x: &[f64]) {
-        let elements = self.selection.as_ref().map(|_| self.elements.as_slice());
-        system
+        let selection = self.selection.as_ref().map(|_| SampleSelection {
+            elements: &self.elements,
+            bearing_forces: self.bearing_forces,
+        });
+        if system
             .borrow_mut()
-            .channel_values_of(t, x, elements, &mut self.row);
-        self.sampling_evaluations += 1;
+            .channel_values_of(t, x, selection, &mut self.row)
+        {
+            self.sampling_evaluations += 1;
+        }
         match &mut self.selection {
             Some((places, values)) => {
                 values.clear();

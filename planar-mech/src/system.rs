@@ -652,38 +652,60 @@ impl Dynamics {
         self.channel_values_of(t, x, None, row);
     }
 
-    /// [`Dynamics::channel_values`], but of the elements whose entry of `elements` is
-    /// `Some(true)` only when `elements` is given: the others are not asked, their channels'
-    /// places hold zeros (`Some(false)`: as many as the element has channels — the entries
-    /// carry that count as `(recorded, count)`).
+    /// [`Dynamics::channel_values`], but of a [`SampleSelection`] only when one is given: the
+    /// elements it leaves out are not asked and their channels' places hold zeros, as do the
+    /// bearing forces when it does not want them. Where nothing selected needs the solve of
+    /// the equations of motion (no bearing force, no locked element, none that records
+    /// accelerations), the sample only updates the kinematics and asks the selected elements
+    /// (docs/decisions.md §39). Returns whether it evaluated the right-hand side.
     pub(crate) fn channel_values_of(
         &mut self,
         t: f64,
         x: &[f64],
-        elements: Option<&[(bool, usize)]>,
+        selection: Option<SampleSelection<'_>>,
         row: &mut Vec<f64>,
-    ) {
+    ) -> bool {
+        let solve = selection.is_none_or(|s| {
+            s.bearing_forces
+                || self
+                    .model
+                    .elements
+                    .iter()
+                    .zip(s.elements)
+                    .any(|(e, &(recorded, _))| {
+                        recorded && (e.lock().is_some() || e.records_accelerations())
+                    })
+        });
+        let elements = selection.map(|s| s.elements);
         for (i, r) in self.applied_records.iter_mut().enumerate() {
-            r.wanted = elements.is_none_or(|s| s[i].0);
+            r.wanted = solve && elements.is_none_or(|s| s[i].0);
             r.recorded = false;
         }
-        let mut dx = vec![0.0; x.len()];
-        self.sampling = true;
-        self.derivative(t, x, &mut dx);
-        self.sampling = false;
-        self.failure = None;
-        let bearings = self.joint_forces();
+        let bearings = if solve {
+            let mut dx = vec![0.0; x.len()];
+            self.sampling = true;
+            self.derivative(t, x, &mut dx);
+            self.sampling = false;
+            self.failure = None;
+            // `derivative` updates them only for a model with auxiliary states.
+            self.update_body_accelerations();
+            Some(self.joint_forces())
+        } else {
+            self.update_kinematics(t, x);
+            None
+        };
         row.clear();
         for (i, f) in self.kin.frames.iter().enumerate() {
             row.extend([f.angle, f.angular_velocity]);
             if self.has_position[i] {
+                let bearing = bearings.as_ref().map_or(Vector2::zeros(), |b| b[i]);
                 row.extend([
                     f.position.x,
                     f.position.y,
                     f.velocity.x,
                     f.velocity.y,
-                    bearings[i].x,
-                    bearings[i].y,
+                    bearing.x,
+                    bearing.y,
                 ]);
             }
         }
@@ -693,9 +715,29 @@ impl Dynamics {
                 _ if self.applied_records[i].recorded => {
                     row.extend_from_slice(&self.applied_records[i].values)
                 }
-                _ => e.record(&self.context(i, t, x), row),
+                _ if solve => e.record(&self.context(i, t, x), row),
+                _ => {
+                    let state = &x[self.state_offsets[i]..self.state_offsets[i] + e.state_count()];
+                    e.record(&element_context(t, &self.kin, 0.0, state, &[]), row)
+                }
             }
         }
+        solve
+    }
+
+    /// The places of the bearing-force channels in [`Model::channels`] (and in a row of
+    /// [`Dynamics::channel_values`]).
+    pub(crate) fn bearing_force_places(&self) -> Vec<usize> {
+        let mut places = vec![];
+        let mut place = 0;
+        for &position in &self.has_position {
+            place += 2; // φ, ω
+            if position {
+                places.extend([place + 4, place + 5]); // after x, y, vx, vy
+                place += 6;
+            }
+        }
+        places
     }
 
     /// The model (its elements in their current modes).
@@ -793,6 +835,16 @@ impl Dynamics {
         }
         f
     }
+}
+
+/// What a sample records ([`Dynamics::channel_values_of`]): per element, whether one of its
+/// channels is recorded and how many it has, and whether a bearing force is recorded.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct SampleSelection<'a> {
+    /// Per element: (recorded, channel count).
+    pub(crate) elements: &'a [(bool, usize)],
+    /// Whether a body's bearing force is among the recorded channels.
+    pub(crate) bearing_forces: bool,
 }
 
 /// An element's context from the engine's parts.

@@ -2,7 +2,10 @@
 //! columns, in the order asked; an element none of whose channels is recorded is not asked
 //! for its values (so the cost of a sample does not grow with the channels left out); an
 //! unknown name is refused by name. A mesh recorded while it is applied (one evaluation a
-//! sample) records what its `record` after the solve would, stuck or sliding.
+//! sample) records what its `record` after the solve would, stuck or sliding. A selection
+//! that needs nothing of the solve (no bearing force, no locked element, none that records
+//! accelerations) is sampled from the kinematics alone, with the same values as the full
+//! run's; one that does need it is sampled after the solve.
 
 mod common;
 
@@ -13,7 +16,7 @@ use gear_friction::Coulomb;
 use planar_mech::{
     simulate, simulate_recording, Anchor, AppliedTorque, BodyTable, ChannelSpec, Control,
     ElementContext, ElementError, ForceElement, GearMesh, Loads, Model, ModelBuilder, ModelError,
-    Signal, SimulationError, SimulationOptions,
+    Run, Signal, SimulationError, SimulationOptions,
 };
 
 /// How often a [`Probe`] was asked for its channel.
@@ -157,6 +160,13 @@ impl<E: ForceElement + Clone> ForceElement for RecordedAfterTheSolve<E> {
 /// Two wheels held by a Coulomb mesh (μ = 0.1) under 10 N·m on A until a ramp on B breaks
 /// the mesh away (at ≈ 19 N·m); the mesh as `mesh`, built by `wrap`.
 fn stuck_then_sliding(wrap: impl FnOnce(GearMesh) -> Box<dyn ForceElement>) -> Model {
+    stuck_then_sliding_builder(wrap).build().unwrap()
+}
+
+/// [`stuck_then_sliding`], not built yet.
+fn stuck_then_sliding_builder(
+    wrap: impl FnOnce(GearMesh) -> Box<dyn ForceElement>,
+) -> ModelBuilder {
     let (k, p) = (1e8, pair(20, 40, false));
     let force = 10.0 / (p.wheel_a.base_radius + p.wheel_b.base_radius);
     let a = p.nominal_centre_distance;
@@ -182,7 +192,7 @@ fn stuck_then_sliding(wrap: impl FnOnce(GearMesh) -> Box<dyn ForceElement>) -> M
                 start_time: 0.0,
             },
         ));
-    m.build().unwrap()
+    m
 }
 
 #[test]
@@ -207,5 +217,84 @@ fn a_mesh_recorded_while_applied_records_what_it_would_after_the_solve() {
     {
         let bits = |c: &[f64]| c.iter().map(|v| v.to_bits()).collect::<Vec<_>>();
         assert_eq!(bits(column), bits(other), "{name}");
+    }
+}
+
+/// An element without loads that records wheel B's angular acceleration, which only the
+/// solve gives: it says so.
+#[derive(Debug, Clone)]
+struct AccelerationProbe(Anchor);
+
+impl ForceElement for AccelerationProbe {
+    fn name(&self) -> &str {
+        "probe"
+    }
+
+    fn bind(&mut self, bodies: &BodyTable) -> Result<(), ModelError> {
+        self.0 = bodies.resolve("probe", "b")?;
+        Ok(())
+    }
+
+    fn apply(&self, _ctx: &ElementContext, _loads: &mut Loads) -> Result<(), ElementError> {
+        Ok(())
+    }
+
+    fn channels(&self) -> Vec<ChannelSpec> {
+        vec![ChannelSpec::new("probe.b_acceleration", "rad/s2")]
+    }
+
+    fn records_accelerations(&self) -> bool {
+        true
+    }
+
+    fn record(&self, ctx: &ElementContext, out: &mut Vec<f64>) {
+        out.push(ctx.acceleration(self.0).z);
+    }
+}
+
+#[test]
+fn a_selection_is_sampled_with_the_full_runs_values_with_or_without_the_solve() {
+    let model = || {
+        let mut m = stuck_then_sliding_builder(|m| Box::new(m));
+        m.element(AccelerationProbe(Anchor::Housing));
+        m.build().unwrap()
+    };
+    let options = SimulationOptions::new(0.1, 1e-3);
+    let full = simulate(model(), &options).unwrap();
+    let modes = full.channel("mesh.mode").unwrap();
+    assert!(
+        modes.contains(&0.0) && modes.iter().any(|&m| m != 0.0),
+        "stuck, then sliding: {modes:?}"
+    );
+    let bits = |run: &Run, name: &str| -> Vec<u64> {
+        run.channel(name)
+            .unwrap()
+            .iter()
+            .map(|v| v.to_bits())
+            .collect()
+    };
+    for asked in [
+        // the kinematics alone: a wheel's speed and an applied torque
+        &["b.w", "hold.tau"][..],
+        // the stuck mesh's friction is its lock moment, from the solve
+        &["mesh.friction", "mesh.tau_a"],
+        // an acceleration and a bearing force, from the solve
+        &["probe.b_acceleration"],
+        &["a.bearing.fx", "b.bearing.fy"],
+    ] {
+        let selected =
+            simulate_recording(model(), &options, &names(asked), &mut |_| Control::Continue)
+                .unwrap();
+        assert_eq!(selected.time, full.time);
+        for name in asked {
+            assert_eq!(bits(&selected, name), bits(&full, name), "{name}");
+        }
+    }
+    // the solved values are not the zeros a sample without the solve would hold
+    for name in ["mesh.friction", "probe.b_acceleration", "a.bearing.fx"] {
+        assert!(
+            full.channel(name).unwrap().iter().any(|&v| v != 0.0),
+            "{name}"
+        );
     }
 }

@@ -242,6 +242,11 @@ impl ForceElement for Chassis {
         c
     }
 
+    /// The acceleration channels `ax`, `ay` read the body's acceleration.
+    fn records_accelerations(&self) -> bool {
+        true
+    }
+
     fn record(&self, ctx: &ElementContext, out: &mut Vec<f64>) {
         let s = self.snapshot(ctx);
         let (ex, ey) = self.axes(ctx);

@@ -67,7 +67,9 @@ pub struct ElementContext<'a> {
     pub lock_moment: f64,
     /// The element's auxiliary states (see [`ForceElement::state_count`]).
     pub state: &'a [f64],
-    /// Accelerations (ẍ, ÿ, φ̈) of every body; empty except in `state_derivative`.
+    /// Accelerations (ẍ, ÿ, φ̈) of every body, in `state_derivative` and in the `record` of
+    /// an element whose [`ForceElement::records_accelerations`] is true; elsewhere empty (or
+    /// not to be relied on).
     pub accelerations: &'a [Vector3<f64>],
 }
 
@@ -215,8 +217,18 @@ pub trait ForceElement: DynClone + Debug + Send + Sync {
         vec![]
     }
 
-    /// Appends the values of `channels()` at this instant.
+    /// Appends the values of `channels()` at this instant. `ctx.accelerations` holds the
+    /// bodies' accelerations only where [`ForceElement::records_accelerations`] says the
+    /// element reads them; `ctx.lock_moment` is zero unless the element is locked.
     fn record(&self, _ctx: &ElementContext, _out: &mut Vec<f64>) {}
+
+    /// Whether [`ForceElement::record`] reads `ctx.accelerations` (a vehicle's acceleration
+    /// channels do). A sample of such an element solves the equations of motion; a sample of
+    /// elements that do not, none of them locked, and of no bearing force, only updates the
+    /// kinematics (docs/decisions.md §39). Default: false.
+    fn records_accelerations(&self) -> bool {
+        false
+    }
 
     /// Number of guard functions (root functions) of the element.
     fn guard_count(&self) -> usize {
