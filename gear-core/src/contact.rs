@@ -396,7 +396,22 @@ where
         })
     }
 
+    /// The wrenches on wheels A and B at one instant, in the discrete state `modes`: those of
+    /// [`GearContact::evaluate`] to the bit, without the rest of the evaluation (what a
+    /// simulation's right-hand side asks).
+    pub fn wrenches(
+        &self,
+        a: &WheelState,
+        b: &WheelState,
+        modes: MeshModes,
+    ) -> Result<[Wrench; 2], GearError> {
+        self.evaluate(a, b, modes).map(|e| [e.wheel_a, e.wheel_b])
+    }
+
     /// Forces, torques and mesh quantities at one instant, in the discrete state `modes`.
+    /// Inlined into its callers, so that one which reads a part of it (as
+    /// [`GearContact::wrenches`] does) computes and copies that part alone.
+    #[inline(always)]
     pub fn evaluate(
         &self,
         a: &WheelState,
@@ -661,11 +676,11 @@ mod tests {
         }
     }
 
-    /// What a guard reads — ξ ∓ h and s·F — is the evaluation's to the bit: with and without
-    /// backlash, on either flank and apart, in every friction mode and load direction, with
+    /// What a guard reads — ξ ∓ h and s·F — and the wrenches alone are the evaluation's to
+    /// the bit: with and without backlash, on either flank and apart, in every friction mode and load direction, with
     /// the wheels moving either way (the damping clip holds the force in some cases).
     #[test]
-    fn the_guard_values_are_the_evaluations_to_the_bit() {
+    fn the_guard_values_and_wrenches_are_the_evaluations_to_the_bit() {
         for internal in [false, true] {
             for backlash in [0.0, 1e-4] {
                 let mut c = GearContact::new(
@@ -715,6 +730,11 @@ mod tests {
                                         with_load.then_some(e.mesh.friction_load.to_bits())
                                     );
                                 }
+                                let wrench_bits =
+                                    |w: Wrench| [w.force.x, w.force.y, w.torque].map(f64::to_bits);
+                                let [on_a, on_b] = c.wrenches(&wa, &wb, modes).unwrap();
+                                assert_eq!(wrench_bits(on_a), wrench_bits(e.wheel_a));
+                                assert_eq!(wrench_bits(on_b), wrench_bits(e.wheel_b));
                                 loads += usize::from(e.mesh.friction_load != 0.0);
                             }
                         }

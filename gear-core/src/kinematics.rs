@@ -124,6 +124,7 @@ impl MeshKinematics {
     /// geometry is a function of the distance alone), and the centre line and its angle where
     /// the centre vector B − A is exactly `known`'s (wheels on fixed axes) — the same results
     /// as computing them again.
+    #[inline]
     pub fn with_known_placement(
         pair: &PairGeometry,
         a: &WheelState,

@@ -2,7 +2,7 @@
 
 use gear_core::{
     require_positive, Dotted, FlankMode, ForcingError, FrictionLaw, FrictionMode, GearContact,
-    GearError, GuardValues, MeshEvaluation, MeshModes, StiffnessLaw, LOAD_DECISION,
+    GearError, GuardValues, MeshEvaluation, MeshModes, StiffnessLaw, Wrench, LOAD_DECISION,
     LOAD_DIRECTION_UNDECIDED,
 };
 
@@ -309,8 +309,9 @@ where
     }
 
     fn apply(&self, ctx: &ElementContext, loads: &mut Loads) -> Result<(), ElementError> {
-        let e = self.evaluate(ctx)?;
-        self.add_wrenches(&e, loads);
+        let (a, b) = (ctx.frame(self.anchors[0]), ctx.frame(self.anchors[1]));
+        let wrenches = self.contact.wrenches(&a, &b, self.modes(ctx))?;
+        self.add_wrenches(wrenches, loads);
         Ok(())
     }
 
@@ -326,7 +327,7 @@ where
             return self.apply(ctx, loads).map(|()| false);
         }
         let e = self.evaluate(ctx)?;
-        self.add_wrenches(&e, loads);
+        self.add_wrenches([e.wheel_a, e.wheel_b], loads);
         self.record_evaluation(Some(&e), out);
         Ok(true)
     }
@@ -487,12 +488,10 @@ where
     S: StiffnessLaw + ?Sized,
     E: ForcingError + ?Sized,
 {
-    /// Adds the wrenches of evaluation `e` on both wheels to `loads`. Inlined, so that `e`
-    /// is read where `evaluate` left it (called, it copied the 520 bytes twice).
-    #[inline(always)]
-    fn add_wrenches(&self, e: &MeshEvaluation, loads: &mut Loads) {
-        loads.add(self.anchors[0], e.wheel_a.force, e.wheel_a.torque);
-        loads.add(self.anchors[1], e.wheel_b.force, e.wheel_b.torque);
+    /// Adds the wrenches on wheels A and B to `loads`.
+    fn add_wrenches(&self, [on_a, on_b]: [Wrench; 2], loads: &mut Loads) {
+        loads.add(self.anchors[0], on_a.force, on_a.torque);
+        loads.add(self.anchors[1], on_b.force, on_b.torque);
     }
 
     /// Appends the channel values of evaluation `e` (NaN where it failed: `None`) to `out`.
