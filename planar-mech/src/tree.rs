@@ -333,10 +333,16 @@ impl Tree {
 
     /// Fresh kinematics storage for this tree.
     pub fn kinematics(&self) -> Kinematics {
+        let mut carries = vec![false; self.bodies.len()];
+        for p in self.bodies.iter().filter_map(|b| b.parent) {
+            carries[p] = true;
+        }
         Kinematics {
             frames: vec![FrameState::default(); self.bodies.len()],
             jacobian: DMatrix::zeros(3 * self.bodies.len(), self.dof_count),
             bias: vec![Vector3::zeros(); self.bodies.len()],
+            rotations: vec![Matrix2::identity(); self.bodies.len()],
+            carries,
         }
     }
 
@@ -348,12 +354,10 @@ impl Tree {
                 Some(p) => (kin.frames[p], kin.bias[p]),
                 None => (FrameState::default(), Vector3::zeros()),
             };
-            let rot = Matrix2::new(
-                parent.angle.cos(),
-                -parent.angle.sin(),
-                parent.angle.sin(),
-                parent.angle.cos(),
-            );
+            let rot = match b.parent {
+                Some(p) => kin.rotations[p],
+                None => rotation(0.0),
+            };
             let w = parent.angular_velocity;
             let k = b.first_dof;
             // Offset d from the parent origin to the child origin, and its rate relative to the parent.
@@ -381,6 +385,9 @@ impl Tree {
                     w,
                 ),
             };
+            if kin.carries[i] {
+                kin.rotations[i] = rotation(angle);
+            }
             kin.frames[i] = FrameState {
                 position: parent.position + d,
                 angle,
@@ -421,6 +428,11 @@ impl Tree {
     }
 }
 
+/// The rotation matrix of angle `phi` (rad).
+fn rotation(phi: f64) -> Matrix2<f64> {
+    Matrix2::new(phi.cos(), -phi.sin(), phi.sin(), phi.cos())
+}
+
 /// Frame states, point Jacobians ∂(x, y, φ)/∂u (3 rows per body) and the accelerations at
 /// u̇ = 0 (velocity-product terms) of every body.
 #[derive(Debug, Clone)]
@@ -431,10 +443,16 @@ pub struct Kinematics {
     pub jacobian: DMatrix<f64>,
     /// Acceleration of each body's (x, y, φ) when u̇ = 0 (centripetal and Coriolis terms).
     pub bias: Vec<Vector3<f64>>,
+    /// The rotation R(φ) of each body that carries others (its children's joints turn with
+    /// it), computed once per evaluation; unused for the others.
+    rotations: Vec<Matrix2<f64>>,
+    /// Whether each body carries others.
+    carries: Vec<bool>,
 }
 
 impl Kinematics {
     /// The frame state of an anchor (the housing is at rest at the origin).
+    #[inline]
     pub fn frame(&self, anchor: Anchor) -> FrameState {
         match anchor {
             Anchor::Housing => FrameState::default(),

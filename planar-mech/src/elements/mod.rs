@@ -86,6 +86,7 @@ impl<'a> ElementContext<'a> {
     }
 
     /// Frame state of an anchor.
+    #[inline]
     pub fn frame(&self, anchor: Anchor) -> FrameState {
         self.kinematics.frame(anchor)
     }
@@ -139,6 +140,7 @@ impl Loads {
     }
 
     /// Adds a force at the frame origin and a torque to `anchor` (ignored for the housing).
+    #[inline]
     pub fn add(&mut self, anchor: Anchor, force: Vector2<f64>, torque: f64) {
         if let Anchor::Body(i) = anchor {
             self.forces[i] += force;
