@@ -9,7 +9,7 @@ use planar_mech::{simulate, SimulationOptions};
 /// Ten meshes, 0.1 s sampled every 10 µs: no load-reversal event, and no mesh's friction
 /// ever feeds power into the motion (loss power ≥ 0 at every sample, the first microseconds
 /// included, while each load builds up through zero); every mesh carries the load torque's
-/// share in the end (its force well above the 1.1 N at which the direction is decided).
+/// share in the end (its force well above the 11 N at which the direction is decided).
 #[test]
 fn the_chain_starts_without_load_reversals_and_its_friction_never_feeds_power() {
     let run = simulate(

@@ -56,11 +56,12 @@ pub const EVENT_FREE_LOAD_SMOOTHING: f64 = 100.0;
 /// unloaded and is loaded backwards thus needs no load-reversal event.
 pub const LOAD_DIRECTION_UNDECIDED: f64 = 0.0;
 
-/// The load scale F_u = 0.1 N of an undecided load direction (s = tanh(F/F_u)), the default
-/// hysteresis F_hys.
-pub const UNDECIDED_LOAD_SCALE: f64 = 0.1;
+/// The load scale F_u = 1 N of an undecided load direction (s = tanh(F/F_u)): ten times the
+/// default hysteresis F_hys, so that the soft sign's curvature is not crossed by the Newton
+/// corrections of a nearly unloaded stiff mesh (decisions §41).
+pub const UNDECIDED_LOAD_SCALE: f64 = 1.0;
 
-/// The load |F| = 11 F_u (1.1 N) at which an undecided load direction is decided: tanh(11) =
+/// The load |F| = 11 F_u (11 N) at which an undecided load direction is decided: tanh(11) =
 /// 1 − 5.6e-10.
 pub const LOAD_DECISION: f64 = 11.0 * UNDECIDED_LOAD_SCALE;
 

@@ -53,6 +53,7 @@ mod error;
 pub mod linear;
 mod mat_v4;
 mod model;
+mod position_reduced_lu;
 mod run;
 mod signal;
 mod simulation;

@@ -6,8 +6,8 @@ use std::cell::RefCell;
 
 use diffsol::matrix::MatrixRef;
 use diffsol::{
-    DefaultDenseMatrix, FaerSparseLU, FaerSparseMat, Matrix, NalgebraLU, NalgebraMat, OdeBuilder,
-    OdeEquations, OdeSolverMethod, OdeSolverStopReason, Vector, VectorRef,
+    DefaultDenseMatrix, FaerSparseLU, FaerSparseMat, Matrix, NalgebraMat, OdeBuilder, OdeEquations,
+    OdeSolverMethod, OdeSolverStopReason, Vector, VectorRef,
 };
 use gear_core::Bound;
 use serde::{Deserialize, Serialize};
@@ -17,6 +17,7 @@ use crate::equations::{Equations, HostVector};
 use crate::error::{SimulationError, SolverContext};
 use crate::linear::OperatingPoint;
 use crate::model::Model;
+use crate::position_reduced_lu::PositionReducedLu;
 use crate::run::{Event, RowBlock, Run, Statistics};
 use crate::system::{Dynamics, SampleSelection};
 
@@ -412,7 +413,7 @@ pub(crate) fn with_solver<L: SolverLoop>(
             &solver_error,
         )
     } else {
-        integrate::<NalgebraMat<f64>, NalgebraLU<f64>, L>(
+        integrate::<NalgebraMat<f64>, PositionReducedLu, L>(
             system,
             start,
             options,

@@ -26,7 +26,7 @@ use crate::tree::{Anchor, BodyTable};
 ///   friction ∝ load passes through a load reversal without a kink. A mesh that starts with
 ///   |F| < F_hys has no direction yet ([`gear_core::LOAD_DIRECTION_UNDECIDED`]: the friction
 ///   sees F tanh(F/0.1 N) ≥ 0) and takes the sign of its first load of
-///   [`gear_core::LOAD_DECISION`] (1.1 N) or more, without an event
+///   [`gear_core::LOAD_DECISION`] (11 N) or more, without an event
 ///   ([`ForceElement::settle_mode`]).
 #[derive(Debug)]
 pub struct GearMesh<F = dyn FrictionLaw, S = dyn StiffnessLaw, E = dyn ForcingError>
