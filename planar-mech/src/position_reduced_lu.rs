@@ -96,12 +96,13 @@ impl PositionReducedLu {
             } else {
                 y2.gemv_tr(-1.0, &upper_right, &y1, 1.0);
             }
-            let solved = solve_transposed(lu, &mut y2);
+            let solved = n == k || solve_transposed(lu, &mut y2);
             y1.gemv_tr(-1.0, &lower_left, &y2, 1.0);
             solved
         } else {
             y2.gemv(-1.0, &lower_left, &y1, 1.0);
-            let solved = lu.solve_mut(&mut y2);
+            // An all-identity matrix leaves no complement to solve (nalgebra's solves need a row).
+            let solved = n == k || lu.solve_mut(&mut y2);
             if self.diagonal {
                 (0..k).for_each(|j| y1[j] -= upper_right[(j, j)] * y2[j]);
             } else {
@@ -266,6 +267,17 @@ mod tests {
             close,
             "the same solution as nalgebra's LU of the whole matrix"
         );
+    }
+
+    #[test]
+    fn an_identity_matrix_is_solved_without_a_complement() {
+        let solver = solver_for(&DMatrix::identity(3, 3));
+        assert_eq!(solver.identity, 3);
+        for transpose in [false, true] {
+            let mut y = vec![1.0, -2.0, 3.0];
+            solver.solve_values(&mut y, transpose).unwrap();
+            assert_eq!(y, [1.0, -2.0, 3.0]);
+        }
     }
 
     #[test]
