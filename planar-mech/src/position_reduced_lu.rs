@@ -14,9 +14,9 @@
 //! leaves the Schur complement S = I − c ∂u̇/∂u − c² ∂u̇/∂q (with the element states) of half
 //! the size to factorise: the matrix M + c D + c² K every implicit structural integrator
 //! factorises (Newmark, HHT, generalised-α), in the BDF's c. An LU of n states costs n³; S
-//! costs (n/2)³ and the product C B (n/2)³. The leading identity block is found in the
-//! matrix itself, entry by entry, so the solver is exact for any matrix (a block of size 0
-//! is the plain LU). Why: docs/decisions.md §41.
+//! costs (n/2)³, and the product C B (n/2)² where B is diagonal (q̇ = u), (n/2)³ otherwise.
+//! The leading identity block is found in the matrix itself, entry by entry, so the solver
+//! is exact for any matrix (a block of size 0 is the plain LU). Why: docs/decisions.md §41.
 
 use diffsol::{
     DenseMatrix, LaError, LaLinearOp, NalgebraContext, NalgebraMat, NalgebraVec, Vector,

@@ -25,7 +25,7 @@ use crate::tree::{Anchor, BodyTable};
 ///   it flips when s·F falls below −F_hys (hysteresis `load_threshold`, default 0.1 N), so the
 ///   friction ∝ load passes through a load reversal without a kink. A mesh that starts with
 ///   |F| < F_hys has no direction yet ([`gear_core::LOAD_DIRECTION_UNDECIDED`]: the friction
-///   sees F tanh(F/0.1 N) ≥ 0) and takes the sign of its first load of
+///   sees F tanh(F/1 N) ≥ 0) and takes the sign of its first load of
 ///   [`gear_core::LOAD_DECISION`] (11 N) or more, without an event
 ///   ([`ForceElement::settle_mode`]).
 #[derive(Debug)]
