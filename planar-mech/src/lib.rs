@@ -79,7 +79,7 @@ pub use simulation::{
     SimulationOptions, END_TIME, RELATIVE_TOLERANCE, SPARSE_STATES, TIME_RESOLUTION,
 };
 pub use sparsity::JacobianPattern;
-pub use system::Dynamics;
+pub use system::{jacobian_step, Dynamics, JACOBIAN_STEP};
 pub use tree::{Anchor, BodyTable, FrameState, Kinematics};
 
 /// The version of this crate (results record it as provenance).

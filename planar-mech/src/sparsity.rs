@@ -19,7 +19,7 @@
 //! entries exactly as perturbing the column alone would.
 
 use crate::block_cholesky::BlockCholesky;
-use crate::system::Dynamics;
+use crate::system::{jacobian_step, Dynamics};
 
 /// The non-zero pattern of the Jacobian ∂f/∂x and a colouring of its columns.
 #[derive(Debug, Clone, PartialEq)]
@@ -348,9 +348,10 @@ impl Dynamics {
     }
 
     /// The Jacobian ∂f/∂x at (t, x) on `pattern`'s entries, into `values` (in the order of
-    /// [`JacobianPattern::entries`]): per colour one central difference
-    /// ([`Dynamics::jacobian_vector`]) along the sum of the colour's unit vectors. Entry for
-    /// entry the same as the column-by-column central difference; no allocation.
+    /// [`JacobianPattern::entries`]): per colour one central difference, each of the colour's
+    /// columns j shifted by its own step εⱼ = [`jacobian_step`]`(|xⱼ|)` and each entry divided
+    /// by 2εⱼ of its column. Entry for entry the column-by-column central difference
+    /// ([`Dynamics::jacobian_vector`] along the unit vectors); no allocation.
     pub fn compressed_jacobian(
         &mut self,
         t: f64,
@@ -358,20 +359,31 @@ impl Dynamics {
         pattern: &JacobianPattern,
         values: &mut [f64],
     ) {
-        let mut seed = std::mem::take(&mut self.jacobian_seed);
-        let mut product = std::mem::take(&mut self.jacobian_product);
-        seed.resize(x.len(), 0.0);
-        product.resize(x.len(), 0.0);
+        let mut shifted = std::mem::take(&mut self.jvp_shifted);
+        let mut forward = std::mem::take(&mut self.jvp_forward);
+        let mut backward = std::mem::take(&mut self.jvp_backward);
+        shifted.clear();
+        shifted.extend_from_slice(x);
+        forward.resize(x.len(), 0.0);
+        backward.resize(x.len(), 0.0);
         for (columns, entries) in pattern.colours.iter().zip(&pattern.colour_entries) {
-            columns.iter().for_each(|&c| seed[c] = 1.0);
-            self.jacobian_vector(t, x, &seed, &mut product);
-            columns.iter().for_each(|&c| seed[c] = 0.0);
+            self.counters.jvp += 1;
+            for (sign, out) in [(1.0, &mut forward), (-1.0, &mut backward)] {
+                for &c in columns {
+                    shifted[c] = x[c] + sign * jacobian_step(x[c].abs());
+                }
+                self.derivative(t, &shifted, out);
+            }
+            columns.iter().for_each(|&c| shifted[c] = x[c]);
             for &k in entries {
-                values[k] = product[pattern.entries[k].0];
+                let (row, column) = pattern.entries[k];
+                let step = jacobian_step(x[column].abs());
+                values[k] = (forward[row] - backward[row]) / (2.0 * step);
             }
         }
-        self.jacobian_seed = seed;
-        self.jacobian_product = product;
+        self.jvp_shifted = shifted;
+        self.jvp_forward = forward;
+        self.jvp_backward = backward;
     }
 }
 

@@ -77,12 +77,11 @@ pub struct Dynamics {
     /// The mass matrix, assembled and factorised by the tree's blocks.
     mass_factor: BlockCholesky,
     accel: DVector<f64>,
-    jvp_shifted: Vec<f64>,
-    jvp_forward: Vec<f64>,
-    jvp_backward: Vec<f64>,
-    /// Seed and product of a compressed Jacobian's colour (`crate::sparsity`).
-    pub(crate) jacobian_seed: Vec<f64>,
-    pub(crate) jacobian_product: Vec<f64>,
+    /// Work vectors of the central differences: the shifted state and the right-hand sides
+    /// on either side ([`Dynamics::jacobian_vector`], `Dynamics::compressed_jacobian`).
+    pub(crate) jvp_shifted: Vec<f64>,
+    pub(crate) jvp_forward: Vec<f64>,
+    pub(crate) jvp_backward: Vec<f64>,
     prescribed_accel: Vec<f64>,
     lock_rows: DMatrix<f64>,
     lock_bias: Vec<f64>,
@@ -163,8 +162,6 @@ impl Dynamics {
             jvp_shifted: vec![0.0; total],
             jvp_forward: vec![0.0; total],
             jvp_backward: vec![0.0; total],
-            jacobian_seed: vec![0.0; total],
-            jacobian_product: vec![0.0; total],
             failure: None,
             non_finite: None,
             counters: Counters::default(),
@@ -500,18 +497,25 @@ impl Dynamics {
     }
 
     /// Jacobian-vector product (∂f/∂x) v by a central difference,
-    /// (f(x + εv) − f(x − εv)) / 2ε with the absolute step ε = √ε_mach / ‖v‖∞
-    /// (independent of the size of the state), into `jv`; `v` and `jv` have the state's
-    /// length. Two RHS evaluations per product, truncation error O(ε²), no allocation; zero
-    /// for v = 0. Why central and why an absolute step: docs/decisions.md §5, §11 and §14.
+    /// (f(x + εv) − f(x − εv)) / 2ε with ε = [`jacobian_step`]`(s) / ‖v‖∞`, s the largest
+    /// |xᵢ| where vᵢ ≠ 0 (an absolute step of 1e-9, independent of the size of the state up
+    /// to 4.4e3), into `jv`; `v` and `jv` have the state's length. Two RHS evaluations per
+    /// product, truncation error O(ε²), no allocation; zero for v = 0. Why central and why
+    /// this step: docs/decisions.md §5, §11, §14 and §42.
     pub fn jacobian_vector(&mut self, t: f64, x: &[f64], v: &[f64], jv: &mut [f64]) {
         self.counters.jvp += 1;
-        let v_max = v.iter().fold(0.0f64, |m, &a| m.max(a.abs()));
+        let (v_max, x_max) = x
+            .iter()
+            .zip(v)
+            .filter(|(_, &vi)| vi != 0.0)
+            .fold((0.0f64, 0.0f64), |(vm, xm), (xi, vi)| {
+                (vm.max(vi.abs()), xm.max(xi.abs()))
+            });
         if v_max == 0.0 {
             jv.fill(0.0);
             return;
         }
-        let eps = f64::EPSILON.sqrt() / v_max;
+        let eps = jacobian_step(x_max) / v_max;
         let mut shifted = std::mem::take(&mut self.jvp_shifted);
         let mut forward = std::mem::take(&mut self.jvp_forward);
         let mut backward = std::mem::take(&mut self.jvp_backward);
@@ -861,4 +865,20 @@ fn element_context<'a>(
         accelerations,
         ..ElementContext::new(time, kinematics)
     }
+}
+
+/// The absolute step of the central differences of the Newton Jacobian for a state of
+/// order one (rad, m, rad/s, m/s): 1e-9. A lightly loaded mesh sits a fraction of a
+/// nanometre into its flank (a compression of F / c, 0.2 nm at 7 mN on the nonlinear law's
+/// 3e7 N/m at zero); a step that moves the mesh further than that reaches past the contact's
+/// onset, and its difference quotient takes the stiffness for a fraction of what it is
+/// (√ε_mach = 1.5e-8 rad gave three quarters of it on the TVD rig's superimposing gear).
+/// At 1e-9 a wheel of 10 mm base radius moves its mesh by 1e-11 m (docs/decisions.md §42).
+pub const JACOBIAN_STEP: f64 = 1e-9;
+
+/// The central-difference step for a state of magnitude `magnitude`: [`JACOBIAN_STEP`], or
+/// 2¹⁰ ulps of the state where that is larger (above 4.4e3 — wheel angles after long runs),
+/// so that x ± ε stays exact to 1e-3 of the step.
+pub fn jacobian_step(magnitude: f64) -> f64 {
+    JACOBIAN_STEP.max(1024.0 * f64::EPSILON * magnitude)
 }
