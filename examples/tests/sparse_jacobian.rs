@@ -146,9 +146,9 @@ fn the_sparse_lu_takes_the_dense_lus_steps() {
 
 /// The sparse matrix's pattern, the lock envelope taken at the start (each lockable element
 /// locked alone beside the current modes), covers the Jacobian's pattern at every point of
-/// the lossy-gear demos, stuck phases included; and the sparse LU takes the dense LU's steps
-/// through their stick-slip, to the states of the dense run within 1e-6 of each channel's
-/// range.
+/// the lossy-gear demos, stuck phases included; and the sparse LU follows the dense LU
+/// through their stick-slip, to the channels of the dense run within 1e-6 of each channel's
+/// range (or of 1e-9).
 #[test]
 fn the_lock_envelope_covers_the_stuck_patterns_and_the_sparse_lu_follows_the_dense() {
     for name in ["lossy_gear_demo1.json", "lossy_gear_demo3.json"] {
@@ -177,8 +177,10 @@ fn the_lock_envelope_covers_the_stuck_patterns_and_the_sparse_lu_follows_the_den
             sparse.events.len()
         );
         assert_eq!(dense.events.len(), sparse.events.len(), "{name}");
+        // A channel that stays below 1e-9 in its SI unit is rounding: the locked mesh's
+        // damping power of ≈ 1e-13 W in LossyGearDemo3.
         for (d, s) in dense.columns.iter().zip(&sparse.columns) {
-            let scale = d.iter().fold(1e-12f64, |m, v| m.max(v.abs()));
+            let scale = d.iter().fold(1e-9f64, |m, v| m.max(v.abs()));
             for (a, b) in d.iter().zip(s) {
                 assert!((a - b).abs() <= 1e-6 * scale, "{name}: {a} vs {b}");
             }
