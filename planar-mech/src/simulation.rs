@@ -728,7 +728,8 @@ impl Grid {
     }
 
     /// Samples the grid points up to `limit` (including it when `inclusive`) from the
-    /// solver's interpolant.
+    /// solver's interpolant; a point at the solver's own time takes its state (as the
+    /// co-simulation's answer does), not the interpolant's rounding of it.
     fn sample<'a, Eqn, S>(
         &mut self,
         solver: &S,
@@ -747,10 +748,14 @@ impl Grid {
             if t > limit || (!inclusive && t == limit) {
                 break;
             }
-            let y = solver
-                .interpolate(t)
-                .map_err(|e| failure(system, &recorder.run.events, limit, e.to_string()))?;
-            recorder.sample(system, t, y.values());
+            if t == solver.state().t {
+                recorder.sample(system, t, solver.state().y.values());
+            } else {
+                let y = solver
+                    .interpolate(t)
+                    .map_err(|e| failure(system, &recorder.run.events, limit, e.to_string()))?;
+                recorder.sample(system, t, y.values());
+            }
             self.next += 1;
         }
         Ok(())
