@@ -76,7 +76,8 @@ pub use run::{Event, Run, Statistics};
 pub use signal::{Signal, SIGNAL_FREQUENCY, SIGNAL_MAGNITUDE};
 pub use simulation::{
     operating_points, simulate, simulate_recording, simulate_with, Control, LinearSolver, Method,
-    SimulationOptions, END_TIME, RELATIVE_TOLERANCE, SPARSE_STATES, TIME_RESOLUTION,
+    SimulationOptions, END_TIME, JACOBIAN_REFRESH_STEPS, RELATIVE_TOLERANCE, SPARSE_STATES,
+    TIME_RESOLUTION,
 };
 pub use sparsity::JacobianPattern;
 pub use system::{jacobian_step, Dynamics, JACOBIAN_STEP};

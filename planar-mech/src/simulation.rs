@@ -429,6 +429,13 @@ pub(crate) fn with_solver<L: SolverLoop>(
 /// (docs/decisions.md §25).
 pub const SPARSE_STATES: usize = 64;
 
+/// The accepted steps after which the integrator evaluates a fresh Jacobian ∂f/∂x when
+/// nothing else has asked for one: 200. It is fresh anyway after every event and restart and
+/// after a Newton convergence failure. diffsol's and CVODE's default is 50: in these models
+/// that refreshes a Jacobian that still converges, and costs the smooth car a quarter of
+/// its RHS (docs/decisions.md §43).
+pub const JACOBIAN_REFRESH_STEPS: usize = 200;
+
 /// Builds the integrator of `options.method` for `system` from `start` = (t0, x0) with
 /// matrix type `M` and linear solver `LS`, and runs `solver_loop` on it.
 fn integrate<M, LS, L: SolverLoop>(
@@ -454,6 +461,7 @@ where
         .build_from_eqn(equations)
         .map_err(solver_error)?;
     problem.ode_options.max_number_timesteps = options.max_steps;
+    problem.ode_options.update_rhs_jacobian_after_steps = JACOBIAN_REFRESH_STEPS;
     match options.method {
         Method::Bdf => solver_loop.run(problem.bdf::<LS>().map_err(solver_error)?, system),
         Method::TrBdf2 => solver_loop.run(problem.tr_bdf2::<LS>().map_err(solver_error)?, system),
