@@ -18,9 +18,7 @@
 //! The leading identity block is found in the matrix itself, entry by entry, so the solver
 //! is exact for any matrix (a block of size 0 is the plain LU). Why: docs/decisions.md §41.
 
-use diffsol::{
-    DenseMatrix, LaError, LaLinearOp, NalgebraContext, NalgebraMat, NalgebraVec, Vector,
-};
+use diffsol::{LaError, LaLinearOp, MatrixCommon, NalgebraContext, NalgebraMat, NalgebraVec};
 use nalgebra::{DMatrix, Dyn, LU};
 
 use crate::equations::HostVector;
@@ -30,12 +28,8 @@ use crate::equations::HostVector;
 /// complement.
 #[derive(Default)]
 pub struct PositionReducedLu {
-    /// The Newton matrix as diffsol assembles it (written in place, as nalgebra's LU would).
+    /// The Newton matrix as diffsol assembles it (the blocks B, C are read from here).
     matrix: Option<NalgebraMat<f64>>,
-    /// The matrix's entries, column-major (the blocks B, C are read from here).
-    entries: DMatrix<f64>,
-    /// One column of the matrix on its way to `entries`.
-    column: Option<NalgebraVec<f64>>,
     /// Size of the leading identity block.
     identity: usize,
     /// Whether B is [diag(b) 0] (the products with B then take its diagonal alone).
@@ -45,9 +39,13 @@ pub struct PositionReducedLu {
 }
 
 impl PositionReducedLu {
-    /// Factorises `entries`: finds the identity block, forms D − C B and its LU.
+    /// Factorises the matrix: finds the identity block, forms D − C B and its LU.
     fn factorise(&mut self) {
-        let a = &self.entries;
+        let a = self
+            .matrix
+            .as_ref()
+            .expect("set_sparsity comes first")
+            .inner();
         let n = a.nrows();
         let mut k = 0;
         while k < n && a[(k, k)] == 1.0 && (0..k).all(|j| a[(k, j)] == 0.0 && a[(j, k)] == 0.0) {
@@ -75,15 +73,17 @@ impl PositionReducedLu {
 
     /// Solves A y = b in place (`transpose`: Aᵀ y = b) from the factorisation.
     fn solve_values(&self, b: &mut [f64], transpose: bool) -> Result<(), LaError> {
-        let lu = self.complement.as_ref().ok_or_else(not_factorised)?;
-        let (k, n) = (self.identity, self.entries.nrows());
+        let (Some(lu), Some(matrix)) = (&self.complement, &self.matrix) else {
+            return Err(not_factorised());
+        };
+        let a = matrix.inner();
+        let (k, n) = (self.identity, a.nrows());
         if b.len() != n {
             return Err(LaError::Other(format!(
                 "the Newton matrix has {n} rows, the right-hand side {}",
                 b.len()
             )));
         }
-        let a = &self.entries;
         let (first, second) = b.split_at_mut(k);
         let mut y1 = nalgebra::DVectorViewMut::from_slice(first, k);
         let mut y2 = nalgebra::DVectorViewMut::from_slice(second, n - k);
@@ -154,11 +154,6 @@ impl diffsol_la::LinearSolver<NalgebraMat<f64>> for PositionReducedLu {
     ) {
         let matrix = self.matrix.as_mut().expect("set_sparsity comes first");
         op.matrix_inplace(matrix);
-        let column = self.column.as_mut().expect("set_sparsity comes first");
-        for j in 0..self.entries.ncols() {
-            column.copy_from_view(&matrix.column(j));
-            self.entries.column_mut(j).copy_from_slice(column.values());
-        }
         self.factorise();
     }
 
@@ -175,8 +170,6 @@ impl diffsol_la::LinearSolver<NalgebraMat<f64>> for PositionReducedLu {
             op.sparsity(),
             *op.context(),
         ));
-        self.entries = DMatrix::zeros(n, n);
-        self.column = Some(NalgebraVec::zeros(n, *op.context()));
         self.complement = None;
     }
 
@@ -219,8 +212,15 @@ mod tests {
     }
 
     fn solver_for(a: &DMatrix<f64>) -> PositionReducedLu {
+        let mut matrix = <NalgebraMat<f64> as diffsol::Matrix>::new_from_sparsity(
+            a.nrows(),
+            a.ncols(),
+            None,
+            NalgebraContext::default(),
+        );
+        diffsol::Matrix::inner_mut(&mut matrix).copy_from(a);
         let mut solver = PositionReducedLu {
-            entries: a.clone(),
+            matrix: Some(matrix),
             ..Default::default()
         };
         solver.factorise();
