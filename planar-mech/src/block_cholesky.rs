@@ -18,6 +18,16 @@ enum Place {
     Block { b: usize, i: usize },
 }
 
+/// Where one entry of the mass matrix is stored: found once by [`BlockCholesky::slot`], added
+/// to by [`BlockCholesky::add_at`] at every assembly.
+#[derive(Debug, Clone, Copy)]
+pub(crate) enum Slot {
+    /// The diagonal of single rate `s`.
+    Single(usize),
+    /// Entry `index` (column-major) of block `b`.
+    Block { b: usize, index: usize },
+}
+
 /// One diagonal block of two or more coupled rates.
 #[derive(Debug, Clone)]
 struct Block {
@@ -108,16 +118,26 @@ impl BlockCholesky {
         self.blocks.iter_mut().for_each(|b| b.matrix.fill(0.0));
     }
 
-    /// Adds `value` to entry (k, l); k and l lie in one block (the tree couples no others).
-    pub(crate) fn add(&mut self, k: usize, l: usize, value: f64) {
+    /// Where entry (k, l) is stored; k and l lie in one block (the tree couples no others).
+    pub(crate) fn slot(&self, k: usize, l: usize) -> Slot {
         match (self.place[k], self.place[l]) {
-            (Place::Single(s), _) => self.single[s].1 += value,
-            (Place::Block { b, i }, Place::Block { i: j, .. }) => {
-                self.blocks[b].matrix[(i, j)] += value
-            }
+            (Place::Block { b, i }, Place::Block { i: j, .. }) => Slot::Block {
+                b,
+                index: i + j * self.blocks[b].rates.len(),
+            },
+            (Place::Single(s), _) => Slot::Single(s),
             (Place::Block { .. }, Place::Single(_)) => {
-                debug_assert!(false, "rates {k} and {l} lie in different blocks")
+                debug_assert!(false, "rates {k} and {l} lie in different blocks");
+                Slot::Single(0)
             }
+        }
+    }
+
+    /// Adds `value` to the entry stored at `slot`.
+    pub(crate) fn add_at(&mut self, slot: Slot, value: f64) {
+        match slot {
+            Slot::Single(s) => self.single[s].1 += value,
+            Slot::Block { b, index } => self.blocks[b].matrix.as_mut_slice()[index] += value,
         }
     }
 
@@ -235,7 +255,7 @@ mod tests {
         for k in 0..m.nrows() {
             for l in 0..m.ncols() {
                 if m[(k, l)] != 0.0 {
-                    f.add(k, l, m[(k, l)]);
+                    f.add_at(f.slot(k, l), m[(k, l)]);
                 }
             }
         }

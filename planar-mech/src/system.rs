@@ -3,7 +3,7 @@
 
 use nalgebra::{Cholesky, DMatrix, DVector, Vector2, Vector3};
 
-use crate::block_cholesky::BlockCholesky;
+use crate::block_cholesky::{BlockCholesky, Slot};
 use crate::body::Motion;
 use crate::elements::{ElementContext, ForceElement, Loads};
 use crate::error::{NonFinite, SimulationError};
@@ -76,6 +76,9 @@ pub struct Dynamics {
     u: Vec<f64>,
     /// The mass matrix, assembled and factorised by the tree's blocks.
     mass_factor: BlockCholesky,
+    /// Where each entry [`crate::tree::Tree::mass_entries`] adds, in its order (which the
+    /// tree's structure fixes): the assembly then looks nothing up.
+    mass_slots: Vec<Slot>,
     accel: DVector<f64>,
     /// Work vectors of the central differences: the shifted state and the right-hand sides
     /// on either side ([`Dynamics::jacobian_vector`], `Dynamics::compressed_jacobian`).
@@ -94,6 +97,10 @@ pub struct Dynamics {
     pub(crate) lock_moments: Vec<f64>,
     state_offsets: Vec<usize>,
     body_accelerations: Vec<Vector3<f64>>,
+    /// A sample's state derivative and bodies' joint forces, kept from one sample to the
+    /// next (no allocation each).
+    sample_rates: Vec<f64>,
+    sample_joint_forces: Vec<Vector2<f64>>,
     has_position: Vec<bool>,
     pub(crate) failure: Option<Failure>,
     /// The first element whose force or torque was not finite since the last accepted step.
@@ -131,6 +138,12 @@ impl Dynamics {
                 .map(|e| e.state_count())
                 .sum::<usize>();
         let max_locks = model.elements.iter().filter(|e| e.can_lock()).count();
+        let kin = model.tree.kinematics();
+        let mass_factor = BlockCholesky::new(n, model.tree.bodies.iter().map(|b| &b.dofs[..]));
+        let mut mass_slots = vec![];
+        model
+            .tree
+            .mass_entries(&kin, |k, l, _| mass_slots.push(mass_factor.slot(k, l)));
         Self {
             prescribed_accel: vec![0.0; n],
             lock_rows: DMatrix::zeros(max_locks, n),
@@ -152,12 +165,15 @@ impl Dynamics {
                 })
                 .collect(),
             body_accelerations: vec![Vector3::zeros(); model.tree.bodies.len()],
+            sample_rates: vec![0.0; total],
+            sample_joint_forces: vec![Vector2::zeros(); model.tree.bodies.len()],
             has_position: model.tree.has_position_channels(),
-            kin: model.tree.kinematics(),
+            kin,
             loads: Loads::new(model.tree.bodies.len()),
             q: vec![0.0; n],
             u: vec![0.0; n],
-            mass_factor: BlockCholesky::new(n, model.tree.bodies.iter().map(|b| &b.dofs[..])),
+            mass_factor,
+            mass_slots,
             accel: DVector::zeros(n),
             jvp_shifted: vec![0.0; total],
             jvp_forward: vec![0.0; total],
@@ -303,10 +319,12 @@ impl Dynamics {
         self.update_kinematics(t, x);
         self.apply_elements(t, x);
         self.mass_factor.clear();
-        let mass = &mut self.mass_factor;
-        self.model
-            .tree
-            .mass_entries(&self.kin, |k, l, v| mass.add(k, l, v));
+        let (mass, slots) = (&mut self.mass_factor, &self.mass_slots);
+        let mut next = 0;
+        self.model.tree.mass_entries(&self.kin, |_, _, v| {
+            mass.add_at(slots[next], v);
+            next += 1;
+        });
         let forces = self.accel.as_mut_slice();
         forces.fill(0.0);
         self.model
@@ -685,19 +703,21 @@ impl Dynamics {
             r.wanted = solve && elements.is_none_or(|s| s[i].0);
             r.recorded = false;
         }
-        let bearings = if solve {
-            let mut dx = vec![0.0; x.len()];
+        if solve {
+            let mut dx = std::mem::take(&mut self.sample_rates);
+            dx.resize(x.len(), 0.0);
             self.sampling = true;
             self.derivative(t, x, &mut dx);
             self.sampling = false;
+            self.sample_rates = dx;
             self.failure = None;
             // `derivative` updates them only for a model with auxiliary states.
             self.update_body_accelerations();
-            Some(self.joint_forces())
+            self.update_joint_forces();
         } else {
             self.update_kinematics(t, x);
-            None
-        };
+        }
+        let bearings = solve.then_some(&self.sample_joint_forces);
         row.clear();
         for (i, f) in self.kin.frames.iter().enumerate() {
             row.extend([f.angle, f.angular_velocity]);
@@ -820,11 +840,13 @@ impl Dynamics {
         out
     }
 
-    /// Joint reaction force on each body from its parent (world frame), after `derivative`.
-    pub(crate) fn joint_forces(&self) -> Vec<Vector2<f64>> {
+    /// The joint reaction force on each body from its parent (world frame), after
+    /// `derivative`, into `sample_joint_forces`.
+    fn update_joint_forces(&mut self) {
         let tree = &self.model.tree;
         let j = &self.kin.jacobian;
-        let mut f = vec![Vector2::zeros(); tree.bodies.len()];
+        let f = &mut self.sample_joint_forces;
+        f.fill(Vector2::zeros());
         for (i, b) in tree.bodies.iter().enumerate().rev() {
             let r = 3 * i;
             let mut a = Vector2::new(self.kin.bias[i].x, self.kin.bias[i].y);
@@ -837,7 +859,6 @@ impl Dynamics {
                 f[p] += fi;
             }
         }
-        f
     }
 }
 
