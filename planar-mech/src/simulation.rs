@@ -594,7 +594,7 @@ fn step_to_stop<'a, Eqn, S>(
     system: &RefCell<Dynamics>,
     options: &SimulationOptions,
     recorder: &mut Recorder,
-    grid: &mut Grid,
+    grid: &mut Grid<Eqn::V>,
     monitor: &mut dyn FnMut(f64) -> Control,
 ) -> Result<f64, SimulationError>
 where
@@ -707,15 +707,17 @@ pub(crate) fn failure(
 
 /// The output grid t = start + k·Δt, its last point the end time exactly, and the next point
 /// to sample.
-struct Grid {
+struct Grid<V> {
     start: f64,
     step: f64,
     end: f64,
     count: usize,
     next: usize,
+    /// The state interpolated for a sample, kept from one to the next (no allocation each).
+    interpolated: Option<V>,
 }
 
-impl Grid {
+impl<V: HostVector> Grid<V> {
     fn new(start: f64, end: f64, step: f64) -> Self {
         Self {
             start,
@@ -723,6 +725,7 @@ impl Grid {
             end,
             count: ((end - start) / step).round() as usize,
             next: 0,
+            interpolated: None,
         }
     }
 
@@ -747,8 +750,7 @@ impl Grid {
         inclusive: bool,
     ) -> Result<(), SimulationError>
     where
-        Eqn: OdeEquations<T = f64> + 'a,
-        Eqn::V: HostVector,
+        Eqn: OdeEquations<T = f64, V = V> + 'a,
         S: OdeSolverMethod<'a, Eqn>,
     {
         while self.next <= self.count {
@@ -759,8 +761,11 @@ impl Grid {
             if t == solver.state().t {
                 recorder.sample(system, t, solver.state().y.values());
             } else {
-                let y = solver
-                    .interpolate(t)
+                let y = self
+                    .interpolated
+                    .get_or_insert_with(|| solver.state().y.clone());
+                solver
+                    .interpolate_inplace(t, y)
                     .map_err(|e| failure(system, &recorder.run.events, limit, e.to_string()))?;
                 recorder.sample(system, t, y.values());
             }
