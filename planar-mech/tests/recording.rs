@@ -15,8 +15,8 @@ use common::{lossy_contact, pair, spur_bodies, stick_slip_flywheel, stick_slip_f
 use gear_friction::Coulomb;
 use planar_mech::{
     simulate, simulate_recording, Anchor, AppliedTorque, BodyTable, ChannelSpec, Control,
-    ElementContext, ElementError, ForceElement, GearMesh, Loads, Model, ModelBuilder, ModelError,
-    Run, Signal, SimulationError, SimulationOptions,
+    ElementContext, ElementError, ForceElement, GearMesh, GearSet, Loads, Model, ModelBuilder,
+    ModelError, Run, Signal, SimulationError, SimulationOptions,
 };
 
 /// How often a [`Probe`] was asked for its channel.
@@ -197,14 +197,27 @@ fn stuck_then_sliding_builder(
 
 #[test]
 fn a_mesh_recorded_while_applied_records_what_it_would_after_the_solve() {
+    recorded_alike(|m| m, "mesh.mode");
+}
+
+/// The same for a gear set: stuck (recorded after the solve, from its lock moment) and then
+/// sliding (recorded from its meshes' applied evaluations).
+#[test]
+fn a_gear_set_recorded_while_applied_records_what_it_would_after_the_solve() {
+    recorded_alike(|m| GearSet::new("set", vec![m]), "set.mode");
+}
+
+/// Runs [`stuck_then_sliding`] with its mesh made into `element`, recorded the element's way
+/// and after the solve: `mode` switches, and every channel is the same bit for bit.
+fn recorded_alike<E: ForceElement + Clone + 'static>(element: impl Fn(GearMesh) -> E, mode: &str) {
     let options = SimulationOptions::new(0.1, 1e-3);
-    let early = simulate(stuck_then_sliding(|m| Box::new(m)), &options).unwrap();
+    let early = simulate(stuck_then_sliding(|m| Box::new(element(m))), &options).unwrap();
     let after = simulate(
-        stuck_then_sliding(|m| Box::new(RecordedAfterTheSolve(m))),
+        stuck_then_sliding(|m| Box::new(RecordedAfterTheSolve(element(m)))),
         &options,
     )
     .unwrap();
-    let modes = early.channel("mesh.mode").unwrap();
+    let modes = early.channel(mode).unwrap();
     assert!(
         modes.contains(&0.0) && modes.iter().any(|&m| m != 0.0),
         "{modes:?}"

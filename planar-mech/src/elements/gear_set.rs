@@ -303,6 +303,26 @@ impl ForceElement for GearSet {
         self.meshes.iter().try_for_each(|m| m.apply(ctx, loads))
     }
 
+    /// Records from the meshes' applied evaluations unless the set is stuck (its members'
+    /// moments then come from the lock moment, known after the solve). A sliding set's
+    /// context is its meshes' (the lock moment is zero), so the values are `record`'s.
+    fn apply_and_record(
+        &self,
+        ctx: &ElementContext,
+        loads: &mut Loads,
+        out: &mut Vec<f64>,
+    ) -> Result<bool, ElementError> {
+        if self.lock().is_some() {
+            return self.apply(ctx, loads).map(|()| false);
+        }
+        let mut recorded = true;
+        for m in &self.meshes {
+            recorded &= m.apply_and_record(ctx, loads, out)?;
+        }
+        out.push(self.friction.map_or(0.0, |f| f.as_number()));
+        Ok(recorded)
+    }
+
     fn channels(&self) -> Vec<ChannelSpec> {
         let mut c: Vec<ChannelSpec> = self.meshes.iter().flat_map(|m| m.channels()).collect();
         c.push(ChannelSpec::new(format!("{}.mode", self.name), "1"));
