@@ -189,9 +189,9 @@ unsafe extern "C" fn sparse_jacobian(
         u.dynamics.derivative(t, &u.shifted, &mut u.scratch);
         for j in (0..n).filter(|&j| pattern.colour[j] == colour) {
             let h = step(j);
-            for k in pattern.columns[j]..pattern.columns[j + 1] {
-                let i = pattern.rows[k];
-                data[k] = (u.scratch[i] - fy[i]) / h;
+            let entries = pattern.columns[j]..pattern.columns[j + 1];
+            for (entry, &i) in data[entries.clone()].iter_mut().zip(&pattern.rows[entries]) {
+                *entry = (u.scratch[i] - fy[i]) / h;
             }
         }
     }

@@ -21,7 +21,8 @@ use cvode::{Linear, Pattern};
 #[derive(Parser)]
 #[command(about = "Work–precision of our driver beside native SUNDIALS CVODE")]
 struct Args {
-    /// Cases to run (epicyclic, backlash, car_fixed_eta, car_din3990_backlash, chain100).
+    /// Cases to run (epicyclic, backlash, car_fixed_eta, car_din3990_backlash, chain100,
+    /// chain10_backlash, chain100_backlash).
     #[arg(long, value_delimiter = ',', default_values_t = CASES.map(String::from))]
     cases: Vec<String>,
     /// Relative tolerances of the compared runs (atol = rtol · the case's atol/rtol ratio).
@@ -41,12 +42,14 @@ struct Args {
     klu: bool,
 }
 
-const CASES: [&str; 5] = [
+const CASES: [&str; 7] = [
     "epicyclic",
     "backlash",
     "car_fixed_eta",
     "car_din3990_backlash",
     "chain100",
+    "chain10_backlash",
+    "chain100_backlash",
 ];
 
 /// A case: its model, end time, output grid and the atol/rtol ratio of its file.
@@ -85,7 +88,7 @@ fn case(name: &str, loaded: &LoadedModel) -> Case {
 /// bearings in a row), paper stiffness 4e8 N/m and 4e5 N·s/m, a smoothed fixed efficiency of
 /// 0.98 (no events), 1 N·m on the first wheel and a viscous load on the last, 1 s.
 fn chain(meshes: usize) -> Case {
-    let teeth = |k: usize| if k % 2 == 0 { 20 } else { 30 };
+    let teeth = |k: usize| if k.is_multiple_of(2) { 20 } else { 30 };
     let mut bodies = vec![];
     let mut elements = vec![];
     let mut x = 0.0;
@@ -129,6 +132,20 @@ fn chain(meshes: usize) -> Case {
     case(&format!("chain{meshes}"), &loaded)
 }
 
+/// The project's event bench chain (`examples::models::scaling::chain`: fixed efficiency
+/// under the Forward / Stuck / Backward machine, 0.1 mm backlash on every mesh) with the
+/// default options: 1 s, output every 1 ms, rtol 1e-6, atol 1e-9.
+fn backlash_chain(meshes: usize) -> Case {
+    let options = SimulationOptions::default();
+    Case {
+        name: format!("chain{meshes}_backlash"),
+        model: examples::models::scaling::chain(meshes, 1e-4).unwrap_or_else(|e| panic!("{e}")),
+        end: options.end_time,
+        interval: options.output_interval,
+        atol_ratio: options.atol / options.rtol,
+    }
+}
+
 fn build(name: &str) -> Case {
     match name {
         "epicyclic" => load(name, "epicyclic.json"),
@@ -136,6 +153,8 @@ fn build(name: &str) -> Case {
         "car_fixed_eta" => load(name, "figures/nominal_driveshafts/fixed_eta.json"),
         "car_din3990_backlash" => load(name, "figures/nominal_driveshafts/din3990_backlash.json"),
         "chain100" => chain(100),
+        "chain10_backlash" => backlash_chain(10),
+        "chain100_backlash" => backlash_chain(100),
         other => panic!("unknown case {other} (known: {})", CASES.join(", ")),
     }
 }
@@ -229,27 +248,52 @@ fn median(mut v: Vec<f64>) -> f64 {
 }
 
 /// Mean CPU costs of one right-hand side and of one output sample (`channel_values`, as
-/// both drivers record) at the consistent initial state, s.
-fn unit_costs(model: &Model) -> (f64, f64) {
-    let mut d = Dynamics::new(model.clone());
-    let mut x = d.initial_state();
-    d.update_modes(0.0, &mut x);
-    let mut dx = vec![0.0; x.len()];
-    let mut row = vec![];
-    let mean = |f: &mut dyn FnMut()| {
-        let mut calls = 0usize;
-        let start = cpu_time();
-        while cpu_time() - start < 0.2 {
-            for _ in 0..100 {
-                f();
+/// both drivers record), s, at states along the trajectory: a CVODE run (dense, rtol 1e-6)
+/// keeps its system, modes included, at 64 output times, and each state is timed warm, one
+/// after the other (the caches then hold it, as they hold the one system a driver calls:
+/// the lower bound of a call's cost, so the overhead is not flattered). At the initial
+/// state alone the car's right-hand side costs less than along the run: its wheels at rest
+/// take the cheap branches.
+fn unit_costs(case: &Case) -> (f64, f64) {
+    const STATES: usize = 64;
+    let rows = (case.end / case.interval).round() as usize + 1;
+    let stride = rows.div_ceil(STATES).max(1);
+    let mut snapshots: Vec<(Dynamics, f64, Vec<f64>)> = vec![];
+    let mut row = 0usize;
+    cvode::run(
+        case.model.clone(),
+        case.end,
+        case.interval,
+        (1e-6, 1e-6 * case.atol_ratio),
+        Linear::Dense,
+        None,
+        &mut |d, t, x| {
+            if row.is_multiple_of(stride) {
+                snapshots.push((d.clone(), t, x.to_vec()));
             }
-            calls += 100;
+            row += 1;
+        },
+    )
+    .unwrap_or_else(|e| panic!("{}: {e}", case.name));
+    let mut dx = vec![0.0; snapshots[0].2.len()];
+    let mut values = vec![];
+    let mut mean = |f: &mut dyn FnMut(&mut Dynamics, f64, &[f64])| {
+        let (mut calls, mut time) = (0usize, 0.0);
+        for (d, t, x) in snapshots.iter_mut() {
+            f(d, *t, x);
+            let start = cpu_time();
+            while cpu_time() - start < 0.2 / STATES as f64 {
+                for _ in 0..10 {
+                    f(d, *t, x);
+                }
+                calls += 10;
+            }
+            time += cpu_time() - start;
         }
-        (cpu_time() - start) / calls as f64
+        time / calls as f64
     };
-    let rhs = mean(&mut || d.derivative(1e-3, &x, &mut dx));
-    let mut d = Dynamics::new(model.clone());
-    let sample = mean(&mut || d.channel_values(1e-3, &x, &mut row));
+    let rhs = mean(&mut |d, t, x| d.derivative(t, x, &mut dx));
+    let sample = mean(&mut |d, t, x| d.channel_values(t, x, &mut values));
     (rhs, sample)
 }
 
@@ -328,7 +372,7 @@ fn main() {
             case.end = case.end.min(end);
         }
         let states = Dynamics::new(case.model.clone()).state_count();
-        let (cost, sample_cost) = unit_costs(&case.model);
+        let (cost, sample_cost) = unit_costs(&case);
         let (reference, ..) = ours(&case, args.reference_rtol, 1);
         println!(
             "\n## {} (reference rtol {:.0e}, {} states, {} guards, {} s, output every {} s; one RHS {:.2} µs, one sample {:.2} µs)\n",
