@@ -327,9 +327,12 @@ impl Dynamics {
         });
         let forces = self.accel.as_mut_slice();
         forces.fill(0.0);
-        self.model
-            .tree
-            .add_generalized_forces(&self.kin, &self.loads, self.model.gravity, forces);
+        self.model.tree.add_generalized_forces(
+            &self.kin,
+            self.loads.wrenches(),
+            self.model.gravity,
+            forces,
+        );
         for (k, m) in self.model.tree.motions.iter().enumerate() {
             let a = match m {
                 Motion::Free => continue,
@@ -823,7 +826,9 @@ impl Dynamics {
         // A failing element contributes nothing here; the simulation reports its failure.
         let _ = e.apply(&ctx, &mut self.loads);
         out.fill(0.0);
-        self.model.tree.add_load_forces(&self.kin, &self.loads, out);
+        self.model
+            .tree
+            .add_load_forces(&self.kin, self.loads.wrenches(), out);
     }
 
     /// The excitation frequencies (Hz) of every element at (t, x) (see

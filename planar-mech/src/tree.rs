@@ -483,32 +483,34 @@ impl Tree {
     }
 
     /// Adds the generalised forces Σ Jᵀ (w − diag(m, m, J) c) of the applied wrenches w
-    /// (including gravity) to `forces` (no allocation).
+    /// (including gravity) to `forces` (no allocation). Body i's applied wrench is
+    /// (`body_forces[i]` at its frame origin, `body_torques[i]`), world frame.
     pub fn add_generalized_forces(
         &self,
         kin: &Kinematics,
-        loads: &crate::elements::Loads,
+        (body_forces, body_torques): (&[Vector2<f64>], &[f64]),
         gravity: Vector2<f64>,
         forces: &mut [f64],
     ) {
         self.add_projected(kin, forces, |i, b| {
             let c = kin.bias[i];
             (
-                loads.force(i) + gravity * b.mass - Vector2::new(c.x, c.y) * b.mass,
-                loads.torque(i) - b.inertia * c.z,
+                body_forces[i] + gravity * b.mass - Vector2::new(c.x, c.y) * b.mass,
+                body_torques[i] - b.inertia * c.z,
             )
         });
     }
 
     /// Adds the generalised forces Σ Jᵀ w of the applied wrenches alone (no gravity, no
-    /// inertial bias) to `forces`: an element's share of Q.
+    /// inertial bias) to `forces`: an element's share of Q. The wrenches are given as in
+    /// [`Tree::add_generalized_forces`].
     pub fn add_load_forces(
         &self,
         kin: &Kinematics,
-        loads: &crate::elements::Loads,
+        (body_forces, body_torques): (&[Vector2<f64>], &[f64]),
         forces: &mut [f64],
     ) {
-        self.add_projected(kin, forces, |i, _| (loads.force(i), loads.torque(i)));
+        self.add_projected(kin, forces, |i, _| (body_forces[i], body_torques[i]));
     }
 
     /// Adds Σ Jᵀ (f, τ) over the bodies, with body i's wrench from `wrench(i, body)`.

@@ -4,12 +4,11 @@ use std::collections::HashMap;
 
 use gear_core::{require_positive, Dotted};
 
-use super::gear_mesh::Delegated;
+use super::gear_mesh::{Delegated, GearMesh};
 use super::stick_slip::{SlipState, StickSlip};
 use super::{ChannelSpec, ElementContext, ForceElement, Loads};
 use crate::error::{ElementError, ModelError};
 use crate::tree::{Anchor, BodyTable};
-use crate::GearMesh;
 
 /// The meshes of one epicyclic set (planets on one carrier) as one force element whose tooth
 /// friction sticks and slips *together*.

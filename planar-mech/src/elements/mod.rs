@@ -169,6 +169,12 @@ impl Loads {
     pub fn torque(&self, i: usize) -> f64 {
         self.torques[i]
     }
+
+    /// Every body's total force and torque, by body index (what the tree projects onto its
+    /// rates).
+    pub(crate) fn wrenches(&self) -> (&[Vector2<f64>], &[f64]) {
+        (&self.forces, &self.torques)
+    }
 }
 
 /// A force element of a planar model.
