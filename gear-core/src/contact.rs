@@ -204,7 +204,7 @@ where
     /// mesh stays backlash-free (bilateral, no flank events).
     pub fn with_backlash(mut self, backlash: f64) -> Result<Self, GearError> {
         require_non_negative("backlash", backlash)?;
-        self.backlash = if backlash < crate::BACKLASH_RESOLUTION {
+        self.backlash = if backlash < crate::bounds::BACKLASH_RESOLUTION {
             0.0
         } else {
             backlash
@@ -527,9 +527,8 @@ fn load_sign(modes: MeshModes, normal_force: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::laws::{ForcingValue, StiffnessParts};
+    use crate::laws::{Compression, ForcingValue, MeshState, StiffnessParts};
     use crate::wheel::WheelParameters;
-    use crate::{Compression, MeshState};
 
     const MODES: MeshModes = MeshModes {
         flank: FlankMode::Drive,
@@ -562,7 +561,7 @@ mod tests {
     struct Wobble;
     #[typetag::serde(name = "test_wobble")]
     impl ForcingError for Wobble {
-        fn evaluate(&self, a: f64, _b: f64, _pair: &crate::PairConstants) -> ForcingValue {
+        fn evaluate(&self, a: f64, _b: f64, _pair: &crate::pair::PairConstants) -> ForcingValue {
             ForcingValue {
                 distance: 1e-5 * a.sin(),
                 d_angle_a: 1e-5 * a.cos(),
@@ -575,7 +574,7 @@ mod tests {
     struct Perfect;
     #[typetag::serde(name = "test_perfect")]
     impl ForcingError for Perfect {
-        fn evaluate(&self, _a: f64, _b: f64, _pair: &crate::PairConstants) -> ForcingValue {
+        fn evaluate(&self, _a: f64, _b: f64, _pair: &crate::pair::PairConstants) -> ForcingValue {
             ForcingValue::default()
         }
     }

@@ -16,7 +16,8 @@ use std::f64::consts::PI;
 
 use thiserror::Error;
 
-use crate::{involute, Toothing, Wheel};
+use crate::pair::involute;
+use crate::wheel::{Toothing, Wheel};
 
 /// Why a wheel has no drawable outline.
 #[derive(Debug, Clone, PartialEq, Error)]
@@ -159,7 +160,7 @@ pub fn tooth_outline(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::WheelParameters;
+    use crate::wheel::WheelParameters;
 
     fn wheel(z: u32, internal: bool) -> Wheel {
         let p = if internal {

@@ -8,10 +8,12 @@ use super::configuration::MeshConfiguration;
 use super::error::TvdError;
 use super::parameters::TvdParameters;
 use super::{add_tvd, TvdPorts};
+use crate::driveshaft::Driveshaft;
 use crate::maneuver::{DriveInput, Maneuver};
 use crate::names::DRIVES;
 use crate::parameters::VehicleParameters;
-use crate::{Driveshaft, SteeringInput, Vehicle};
+use crate::steering::SteeringInput;
+use crate::vehicle::Vehicle;
 
 /// One run of the paper's vehicle: a mesh configuration, the driveshafts and the motor torques.
 #[derive(Debug, Clone, Serialize, Deserialize)]

@@ -50,7 +50,10 @@ pub(crate) fn slip_force(
 }
 
 /// Checks μ_A > 0, 0 ≤ μ_S ≤ μ_A (the curve peaks at adhesion), all finite.
-pub(crate) fn check_friction(mu_adhesion: f64, mu_slide: f64) -> Result<(), crate::VehicleError> {
+pub(crate) fn check_friction(
+    mu_adhesion: f64,
+    mu_slide: f64,
+) -> Result<(), crate::error::VehicleError> {
     require_positive("mu_adhesion", mu_adhesion)?;
     require_non_negative("mu_slide", mu_slide)?;
     if mu_slide > mu_adhesion {
