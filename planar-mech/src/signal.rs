@@ -387,16 +387,22 @@ mod tests {
             offset: 1.0,
             start_time: 0.0,
         };
-        let (t, h) = (0.7, 1e-6);
+        assert_derivatives_match_differences(&s, 0.7, (1e-7, 1e-6));
+    }
+
+    /// The signal's first and second derivatives at `t` equal central differences (step
+    /// 1e-6 s) of its value and first derivative, to `epsilon` (first, second).
+    fn assert_derivatives_match_differences(s: &Signal, t: f64, epsilon: (f64, f64)) {
+        let h = 1e-6;
         assert_relative_eq!(
             s.derivative(t),
             (s.value(t + h) - s.value(t - h)) / (2.0 * h),
-            epsilon = 1e-7
+            epsilon = epsilon.0
         );
         assert_relative_eq!(
             s.second_derivative(t),
             (s.derivative(t + h) - s.derivative(t - h)) / (2.0 * h),
-            epsilon = 1e-6
+            epsilon = epsilon.1
         );
     }
 
@@ -456,17 +462,7 @@ mod tests {
             assert_eq!(sum.second_derivative(t), dd);
         }
         // Derivatives are consistent with the value away from the breakpoints.
-        let (t, h) = (1.9, 1e-6);
-        assert_relative_eq!(
-            sum.derivative(t),
-            (sum.value(t + h) - sum.value(t - h)) / (2.0 * h),
-            epsilon = 1e-6
-        );
-        assert_relative_eq!(
-            sum.second_derivative(t),
-            (sum.derivative(t + h) - sum.derivative(t - h)) / (2.0 * h),
-            epsilon = 1e-5
-        );
+        assert_derivatives_match_differences(&sum, 1.9, (1e-6, 1e-5));
         // Breakpoints merged, sorted and distinct (0 from the sine, 0.5 and 2.5 from the ramp).
         assert_eq!(sum.breakpoints(), vec![0.0, 0.5, 1.0, 1.6, 2.5]);
         // Round trip by kind, nested.
