@@ -237,9 +237,12 @@ struct Point {
     rhs: usize,
     jacobians: i64,
     events: usize,
-    /// (CPU − RHS time − sampling) / RHS time, RHS time = rhs × the mean cost of one,
-    /// sampling = rows × the mean cost of one sample.
-    overhead: f64,
+    /// RHS time: rhs × the mean cost of one, s.
+    rhs_time: f64,
+    /// The solver's own time, CPU − RHS time − sampling (sampling = rows × the mean cost of
+    /// one sample), s. The overhead is solver / RHS time; per step it is the solver's cost of
+    /// a step, which a driver that saves right-hand sides is not charged for.
+    solver_time: f64,
 }
 
 fn median(mut v: Vec<f64>) -> f64 {
@@ -400,7 +403,8 @@ fn main() {
                 rhs: stats.rhs_evaluations,
                 jacobians: stats.jacobian_evaluations as i64,
                 events,
-                overhead: (cpu - rhs_time - sampling) / rhs_time,
+                rhs_time,
+                solver_time: cpu - rhs_time - sampling,
             });
             let mut solvers = vec![(Linear::Dense, "CVODE dense")];
             if args.klu {
@@ -420,7 +424,8 @@ fn main() {
                     rhs: counts.rhs,
                     jacobians: counts.jacobians,
                     events: restarts,
-                    overhead: (cpu - rhs_time - sampling) / rhs_time,
+                    rhs_time,
+                    solver_time: cpu - rhs_time - sampling,
                 });
             }
         }
@@ -444,8 +449,8 @@ fn print_table(points: &[Point]) {
             c
         })
         .collect();
-    println!("| solver | rtol | error | CPU ms | steps | rejected | RHS | Jacobians | restarts | overhead | dense ÷ ours | KLU ÷ ours |");
-    println!("|---|---|---|---|---|---|---|---|---|---|---|---|");
+    println!("| solver | rtol | error | CPU ms | steps | rejected | RHS | Jacobians | restarts | overhead | solver µs / step | dense ÷ ours | KLU ÷ ours |");
+    println!("|---|---|---|---|---|---|---|---|---|---|---|---|---|");
     for p in points {
         let ratio = |curve: &Vec<(f64, f64)>| {
             if !p.solver.starts_with("ours") {
@@ -462,7 +467,7 @@ fn print_table(points: &[Point]) {
                 .unwrap_or_else(|| "–".into())
         };
         println!(
-            "| {} | {:.0e} | {:.2e} | {:.1} | {} | {} | {} | {} | {} | {:.2} | {} | {} |",
+            "| {} | {:.0e} | {:.2e} | {:.1} | {} | {} | {} | {} | {} | {:.2} | {:.2} | {} | {} |",
             p.solver,
             p.rtol,
             p.error,
@@ -472,7 +477,8 @@ fn print_table(points: &[Point]) {
             p.rhs,
             p.jacobians,
             p.events,
-            p.overhead,
+            p.solver_time / p.rhs_time,
+            p.solver_time / p.steps as f64 * 1e6,
             ratio(&curves[0]),
             ratio(&curves[1])
         );
